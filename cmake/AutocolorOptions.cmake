@@ -1,0 +1,17 @@
+# Warnings and sanitizers, applied through one interface target every project target links.
+option(AUTOCOLOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AUTOCOLOR_NATIVE "Tune for the building machine's CPU (BMI2, AVX2 where present)" ON)
+
+add_library(autocolor_options INTERFACE)
+add_library(autocolor::options ALIAS autocolor_options)
+target_compile_options(autocolor_options INTERFACE -Wall -Wextra -Wshadow -Wnon-virtual-dtor -Wpedantic)
+if(AUTOCOLOR_NATIVE)
+  target_compile_options(autocolor_options INTERFACE -march=native)
+endif()
+if(AUTOCOLOR_SANITIZE)
+  if(CMAKE_BUILD_TYPE STREQUAL "Release")
+    message(FATAL_ERROR "AUTOCOLOR_SANITIZE wants a Debug or RelWithDebInfo build, not Release")
+  endif()
+  target_compile_options(autocolor_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(autocolor_options INTERFACE -fsanitize=address,undefined)
+endif()

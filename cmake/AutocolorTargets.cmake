@@ -1,0 +1,20 @@
+# Helpers so that every library, executable and test is declared the same way.
+
+# autocolor_library(NAME SOURCES ... [PUBLIC deps...] [PRIVATE deps...])
+# Creates autocolor_NAME with the alias autocolor::NAME; headers are included from the repository root.
+function(autocolor_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(autocolor_${name} STATIC ${ARG_SOURCES})
+  add_library(autocolor::${name} ALIAS autocolor_${name})
+  target_include_directories(autocolor_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(autocolor_${name} PUBLIC ${ARG_PUBLIC} PRIVATE autocolor::options ${ARG_PRIVATE})
+endfunction()
+
+# autocolor_test(NAME SOURCES ... [DEPS ...]): one GoogleTest executable, its tests registered with ctest.
+function(autocolor_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  target_link_libraries(${name} PRIVATE autocolor::options autocolor::test_support ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()

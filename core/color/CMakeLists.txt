@@ -1,0 +1,3 @@
+autocolor_library(color
+  SOURCES ycbcr.cpp
+  PUBLIC autocolor::opencv Eigen3::Eigen)

@@ -1,0 +1,1 @@
+# robot: filled in by its issue.

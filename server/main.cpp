@@ -1,0 +1,11 @@
+// autocolor: the robot's color-vision service and its tools, one executable with subcommands.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{"autocolor: autonomous color learning and illumination adaptation for a robot's camera"};
+  app.require_subcommand(1);
+  CLI11_PARSE(app, argc, argv);
+  return 0;
+}
