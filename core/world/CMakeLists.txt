@@ -1,0 +1,3 @@
+autocolor_library(world
+  SOURCES field.cpp camera.cpp
+  PUBLIC autocolor::color Eigen3::Eigen)

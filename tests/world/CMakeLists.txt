@@ -1,0 +1,3 @@
+autocolor_test(world_test
+  SOURCES pose_test.cpp camera_test.cpp field_test.cpp
+  DEPS autocolor::world)
