@@ -1,0 +1,3 @@
+autocolor_library(vision
+  SOURCES regions.cpp
+  PUBLIC autocolor::world autocolor::color autocolor::opencv)
