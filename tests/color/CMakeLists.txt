@@ -1,3 +1,7 @@
 autocolor_test(color_test
-  SOURCES ycbcr_test.cpp
+  SOURCES
+    ycbcr_test.cpp
+    gaussian_model_test.cpp
+    histogram_model_test.cpp
+    color_model_test.cpp
   DEPS autocolor::color)
