@@ -1,1 +1,6 @@
-# db: filled in by its issue.
+# The robot's SQLite store and its export/import document (docs/store.md, docs/export-format.md).
+autocolor_library(store
+  SOURCES store.cpp records.cpp illuminations.cpp planner_models.cpp runs.cpp events.cpp
+          internal/schema.cpp internal/codec.cpp internal/illumination_rows.cpp
+  PUBLIC autocolor::color autocolor::illumination nlohmann_json::nlohmann_json
+  PRIVATE SQLiteCpp PkgConfig::ZSTD)
