@@ -1,0 +1,4 @@
+autocolor_library(sim
+  SOURCES illuminant.cpp materials.cpp scene.cpp renderer.cpp sensor.cpp legged_motion.cpp frame_simulator.cpp
+          simulated_robot.cpp camera_stats.cpp
+  PUBLIC autocolor::scenario autocolor::agent autocolor::world autocolor::color autocolor::opencv)

@@ -1,0 +1,121 @@
+#include "robot/sim/sensor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "robot/sim/illuminant.hpp"
+
+namespace autocolor::sim {
+namespace {
+
+// Inverse of the standard normal CDF (Acklam's rational approximation, relative error < 1.2e-9).
+double normal_quantile(double p) {
+  static constexpr double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                                 1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+  static constexpr double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                                 6.680131188771972e+01, -1.328068155288572e+01};
+  static constexpr double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                                 -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+  static constexpr double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                                 3.754408661907416e+00};
+  constexpr double low = 0.02425;
+  if (p < low) {
+    const double q = std::sqrt(-2 * std::log(p));
+    return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+           ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+  }
+  if (p > 1 - low) return -normal_quantile(1 - p);
+  const double q = p - 0.5, r = q * q;
+  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+}
+
+double srgb_encode(double linear) {
+  return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+}
+
+// Five standard normal draws per 64-bit word of the generator (12 bits each, through a quantile table).
+class GaussianStream {
+ public:
+  GaussianStream(std::mt19937_64& rng, const std::array<float, 4096>& table) : rng_(rng), table_(table) {}
+  float next() {
+    if (left_ == 0) {
+      bits_ = rng_();
+      left_ = 5;
+    }
+    const float value = table_[bits_ & 4095u];
+    bits_ >>= 12;
+    --left_;
+    return value;
+  }
+
+ private:
+  std::mt19937_64& rng_;
+  const std::array<float, 4096>& table_;
+  std::uint64_t bits_ = 0;
+  int left_ = 0;
+};
+
+}  // namespace
+
+CameraSensor::CameraSensor(const world::CameraIntrinsics& intrinsics, const SensorOptions& options)
+    : options_(options), width_(intrinsics.width), height_(intrinsics.height) {
+  const Eigen::Vector3d calibration_light = illuminant_rgb(options.calibration.cct_k);
+  const Eigen::Vector3d raw_of_white = calibration_light.cwiseProduct(options.channel_sensitivity);
+  exposure_ = static_cast<float>(options.raw_white / (options.calibration.lux * raw_of_white.y()));
+  for (int c = 0; c < 3; ++c)
+    white_balance_gain_[c] = static_cast<float>(options.output_white / (options.raw_white * raw_of_white[c] / raw_of_white.y()));
+
+  vignetting_.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_));
+  const double corner_r2 = intrinsics.cx() * intrinsics.cx() + intrinsics.cy() * intrinsics.cy();
+  for (int row = 0; row < height_; ++row) {
+    for (int col = 0; col < width_; ++col) {
+      const double du = col + 0.5 - intrinsics.cx(), dv = row + 0.5 - intrinsics.cy();
+      const double r2 = (du * du + dv * dv) / corner_r2;
+      Eigen::Array3f gain;
+      for (int c = 0; c < 3; ++c) gain[c] = static_cast<float>(1.0 - (1.0 - options.corner_gain[c]) * r2);
+      vignetting_[static_cast<std::size_t>(row * width_ + col)] = gain;
+    }
+  }
+  for (std::size_t i = 0; i < encode_.size(); ++i)
+    encode_[i] = static_cast<float>(255.0 * srgb_encode(static_cast<double>(i) / (encode_.size() - 1)));
+  for (std::size_t i = 0; i < gaussian_.size(); ++i)
+    gaussian_[i] = static_cast<float>(normal_quantile((static_cast<double>(i) + 0.5) / gaussian_.size()));
+}
+
+void CameraSensor::expose(const SurfaceImage& surfaces, const std::vector<Material>& materials,
+                          const scenario::Lighting& lighting, std::mt19937_64& rng, color::YccImage& out) {
+  out.create(height_, width_);
+  const Eigen::Vector3f light = illuminant_rgb(lighting.cct_k).cast<float>();
+  const Eigen::Array3f per_reflectance = light.array() * options_.channel_sensitivity.cast<float>().array() *
+                                         static_cast<float>(lighting.lux) * exposure_;
+  material_raw_.resize(materials.size());
+  for (std::size_t m = 0; m < materials.size(); ++m) material_raw_[m] = materials[m].reflectance.array() * per_reflectance;
+
+  const float electrons = static_cast<float>(options_.full_well_electrons);
+  const float read_variance = static_cast<float>(options_.read_noise_electrons * options_.read_noise_electrons);
+  const float top_index = static_cast<float>(encode_.size() - 1);
+  GaussianStream gaussian(rng, gaussian_);
+  for (int row = 0; row < height_; ++row) {
+    const std::uint8_t* material = surfaces.material.ptr<std::uint8_t>(row);
+    const float* shade = surfaces.shade.ptr<float>(row);
+    cv::Vec3b* pixel = out.ptr<cv::Vec3b>(row);
+    const Eigen::Array3f* vignetting = &vignetting_[static_cast<std::size_t>(row * width_)];
+    for (int col = 0; col < width_; ++col) {
+      const Eigen::Array3f raw = material_raw_[material[col]] * (shade[col] * vignetting[col]);
+      float encoded[3];
+      for (int c = 0; c < 3; ++c) {
+        // Shot noise (Poisson, as a Gaussian) plus read noise, in electrons; the raw pixel saturates at full well.
+        const float signal = raw[c] * electrons;
+        const float noisy = signal + std::sqrt(signal + read_variance) * gaussian.next();
+        const float output = std::clamp(noisy / electrons, 0.0f, 1.0f) * white_balance_gain_[c];
+        encoded[c] = encode_[static_cast<std::size_t>(std::min(output, 1.0f) * top_index + 0.5f)];
+      }
+      const color::Ycc ycc = color::rgb_to_ycc({encoded[0], encoded[1], encoded[2]});
+      pixel[col] = {color::clamp_to_byte(ycc.y), color::clamp_to_byte(ycc.cb), color::clamp_to_byte(ycc.cr)};
+    }
+  }
+}
+
+}  // namespace autocolor::sim
