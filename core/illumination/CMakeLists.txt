@@ -4,3 +4,6 @@ autocolor_library(illumination
 # The JS sums call log() in loops that GCC vectorises (glibc's libmvec) only when log() need not set errno;
 # inputs there are always positive, so errno is never set anyway.
 set_source_files_properties(js_distance.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fopenmp-simd")
+# GCC 12.2 with AVX-512 (-march=native on a Zen 4 host) miscompiles 512-bit SLP-vectorised constant stores:
+# std::vector<double>{0.5, 0.5, 0, 0, 0, 0, 0, 0} comes out as eight 0.5. 256-bit vectors avoid it.
+target_compile_options(autocolor_illumination PRIVATE $<$<CXX_COMPILER_ID:GNU>:-mprefer-vector-width=256>)
