@@ -2,7 +2,9 @@
 
 #include <array>
 #include <bit>
+#include <cassert>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -119,10 +121,14 @@ std::vector<std::uint8_t> serialize_color_map(const ColorMap& map) {
   for (const LabelledModel& m : map.models()) write_model(body, m);
   body.put_bytes(map.table().data(), map.table().size());
 
+  // The zstd frame carries a checksum of the body, so a damaged file is rejected, not misread.
   std::vector<std::uint8_t> compressed(ZSTD_compressBound(body.bytes.size()));
-  const std::size_t compressed_size = ZSTD_compress(compressed.data(), compressed.size(), body.bytes.data(),
-                                                    body.bytes.size(), kCompressionLevel);
-  if (ZSTD_isError(compressed_size)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(compressed_size));
+  const std::unique_ptr<ZSTD_CCtx, decltype(&ZSTD_freeCCtx)> context(ZSTD_createCCtx(), ZSTD_freeCCtx);
+  ZSTD_CCtx_setParameter(context.get(), ZSTD_c_compressionLevel, kCompressionLevel);
+  ZSTD_CCtx_setParameter(context.get(), ZSTD_c_checksumFlag, 1);
+  const std::size_t compressed_size = ZSTD_compress2(context.get(), compressed.data(), compressed.size(),
+                                                     body.bytes.data(), body.bytes.size());
+  assert(!ZSTD_isError(compressed_size));
 
   Writer out;
   out.put_bytes(kMagic.data(), kMagic.size());

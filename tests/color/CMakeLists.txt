@@ -4,4 +4,5 @@ autocolor_test(color_test
     gaussian_model_test.cpp
     histogram_model_test.cpp
     color_model_test.cpp
+    color_map_test.cpp
   DEPS autocolor::color)
