@@ -5,4 +5,7 @@ autocolor_test(color_test
     histogram_model_test.cpp
     color_model_test.cpp
     color_map_test.cpp
+    color_map_serialization_test.cpp
+    training_test.cpp
+    display_palette_test.cpp
   DEPS autocolor::color)
