@@ -1,0 +1,127 @@
+#include "server/daemon/daemon.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+
+#include "server/daemon/baseline.hpp"
+#include "server/daemon/http_api.hpp"
+#include "server/daemon/live_stream.hpp"
+#include "server/daemon/stream_channels.hpp"
+
+namespace autocolor::daemon {
+namespace {
+
+std::string baseline_name(const Lighting& lighting) {
+  char text[64];
+  std::snprintf(text, sizeof text, "baseline %.0f lux %.0f K", lighting.lux, lighting.cct_k);
+  return text;
+}
+
+}  // namespace
+
+bool is_loopback(const std::string& address) {
+  return address == "localhost" || address == "::1" || address.rfind("127.", 0) == 0;
+}
+
+std::string validation_error(const DaemonOptions& options) {
+  if (!is_loopback(options.listen_address) && options.token.empty()) {
+    return "--listen " + options.listen_address + " is not a loopback address: give --token so that mutating calls "
+           "and the stream need it";
+  }
+  if (!(options.loop.speed > 0 && options.loop.speed <= 100)) return "--speed must lie in (0, 100]";
+  if (options.http_port != 0 && options.http_port == options.ws_port) return "--http-port and --ws-port must differ";
+  return {};
+}
+
+struct Daemon::Impl {
+  DaemonOptions options;
+  DaemonParts parts;
+  CommandQueue commands;
+  SnapshotBox snapshots;
+  EventLog events;
+  Metrics metrics;
+  IlluminationCatalog catalog;
+  JobRunner jobs;
+  std::string starting_map;
+  std::unique_ptr<RobotLoop> loop;
+  std::unique_ptr<LiveStreamServer> stream;
+  std::unique_ptr<HttpApi> http;
+
+  Impl(const DaemonOptions& opts, DaemonParts p)
+      : options(opts), parts(std::move(p)), catalog(parts.persistence) {}
+
+  // The simulated source starts from a baseline learned from its labels (until Algorithm 2 lands), reused
+  // from the store when the same light was learned before; other sources start from the newest stored map.
+  std::shared_ptr<const IlluminationEntry> starting_illumination() {
+    if (parts.simulation) {
+      const Lighting lighting = parts.simulation->lighting();
+      const std::string name = baseline_name(lighting);
+      if (auto stored = catalog.find_by_name(name)) {
+        starting_map = kBaselineOrigin + std::string(" (stored, '") + name + "')";
+        return stored;
+      }
+      const auto frames = parts.simulation->render_labelled_frames(lighting, kBaselineFrameCount, options.seed);
+      LearnedIllumination learned = learn_from_labelled_frames(frames, options.seed);
+      IlluminationEntry entry;
+      entry.name = name;
+      entry.created_unix_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+      entry.created_robot_s = parts.robot->now();
+      entry.learned_how = "labelled";
+      entry.origin = kBaselineOrigin;
+      entry.statistics = learned.statistics;
+      entry.color_map = learned.color_map;
+      starting_map = kBaselineOrigin + std::string(" (") + std::to_string(kBaselineFrameCount) + " frames, '" + name + "')";
+      return catalog.add(std::move(entry));
+    }
+    const auto entries = catalog.entries();
+    if (entries.empty()) {
+      starting_map = "no color map yet";
+      return nullptr;
+    }
+    starting_map = "stored illumination '" + entries.back()->name + "'";
+    return entries.back();
+  }
+};
+
+Daemon::Daemon(const DaemonOptions& options, DaemonParts parts) {
+  if (const std::string error = validation_error(options); !error.empty()) throw std::invalid_argument(error);
+  if (!parts.robot) throw std::invalid_argument("the daemon needs a robot");
+  impl_ = std::make_unique<Impl>(options, std::move(parts));
+  Impl& d = *impl_;
+  auto start = d.starting_illumination();
+
+  d.loop = std::make_unique<RobotLoop>(*d.parts.robot, d.parts.simulation, options.loop,
+                                       LoopChannels{d.commands, d.snapshots, d.events, d.metrics, d.catalog});
+  d.loop->use(start);
+
+  LiveStreamOptions stream_options;
+  stream_options.address = options.listen_address;
+  stream_options.port = options.ws_port;
+  stream_options.token = options.token;
+  d.stream = LiveStreamServer::start(stream_options, make_snapshot_stream_source(d.snapshots, d.events));
+
+  HttpOptions http_options{options.listen_address, options.http_port, options.token, options.web_root,
+                           options.max_body_bytes};
+  d.http = std::make_unique<HttpApi>(http_options, ApiContext{d.snapshots, d.commands, d.events, d.metrics, d.catalog,
+                                                              d.jobs, d.parts.simulation, d.stream.get(),
+                                                              options.loop.speed, options.seed});
+  d.events.append(EventLevel::Info, "daemon", "started with " + d.starting_map);
+  d.loop->start();
+}
+
+Daemon::~Daemon() { stop(); }
+
+std::uint16_t Daemon::http_port() const { return impl_->http->port(); }
+std::uint16_t Daemon::ws_port() const { return impl_->stream->port(); }
+std::string Daemon::starting_map() const { return impl_->starting_map; }
+
+void Daemon::stop() {
+  if (!impl_) return;
+  impl_->http->stop();
+  impl_->jobs.join();
+  impl_->loop->stop();
+  impl_->stream->stop();
+}
+
+}  // namespace autocolor::daemon
