@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
-#include <cmath>
 #include <numbers>
+
+#include "core/illumination/internal/vector_log.hpp"
 
 namespace autocolor::illumination {
 namespace {
@@ -58,7 +59,7 @@ class CommonBinSum {
   static double sum_s_log_s(const double* s, std::size_t n) {
     double total = 0;
 #pragma omp simd reduction(+ : total)
-    for (std::size_t k = 0; k < n; ++k) total += s[k] * std::log(s[k]);
+    for (std::size_t k = 0; k < n; ++k) total += s[k] * internal::vector_log(s[k]);
     return total;
   }
 
