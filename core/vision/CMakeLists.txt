@@ -1,3 +1,3 @@
 autocolor_library(vision
-  SOURCES regions.cpp
+  SOURCES regions.cpp object_ranging.cpp objects.cpp
   PUBLIC autocolor::world autocolor::color autocolor::opencv)

@@ -1,3 +1,3 @@
 autocolor_test(vision_test
-  SOURCES regions_test.cpp
+  SOURCES regions_test.cpp objects_test.cpp
   DEPS autocolor::vision)

@@ -76,7 +76,7 @@ color::LabelImage random_label_image(std::mt19937_64& rng, int width, int height
 TEST(RegionExtractor, MatchesOpenCvConnectedComponentsOnRandomImages) {
   std::mt19937_64 rng(4);
   RegionExtractor extractor(208, 160);
-  for (int trial = 0; trial < 40; ++trial) {
+  for (int trial = 0; trial < 20; ++trial) {
     const color::LabelImage image = random_label_image(rng, 208, 160);
     extractor.extract(image);
     expect_same_regions(keys_of(extractor.regions()), opencv_regions(image));

@@ -1,0 +1,355 @@
+#include "core/vision/objects.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/vision/object_ranging.hpp"
+
+namespace autocolor::vision {
+
+using color::FieldColor;
+using color::label_of;
+
+namespace {
+
+int count_label(const color::LabelImage& labels, const cv::Rect& box, color::Label label) {
+  int count = 0;
+  for (int y = box.y; y < box.y + box.height; ++y) {
+    const std::uint8_t* row = labels.ptr<std::uint8_t>(y);
+    for (int x = box.x; x < box.x + box.width; ++x) count += row[x] == label;
+  }
+  return count;
+}
+
+ColorCoverage coverage_of(const color::LabelImage& labels, const Region& region, FieldColor color) {
+  const cv::Rect box = region.box();
+  return {color, box, count_label(labels, box, label_of(color)), box.area()};
+}
+
+double fill_ratio(const Region& region) {
+  return static_cast<double>(region.pixel_count) / (static_cast<double>(region.width()) * region.height());
+}
+
+// 1 when observed equals expected, falling to 0 at a factor of `max_mismatch` either way.
+double size_score(double observed, double expected, double max_mismatch) {
+  if (!(observed > 0) || !(expected > 0)) return 0;
+  return std::max(0.0, 1.0 - std::abs(std::log(observed / expected)) / std::log(max_mismatch));
+}
+
+constexpr double kRectangleFill = 0.9;                    // a band or a goal face fills nearly its box
+constexpr double kDiscFill = std::numbers::pi / 4;         // a ball's disc in its box
+constexpr double kClippedConfidence = 0.7;                 // part of the object is out of view
+constexpr double kMaxDiscFill = 0.9;
+constexpr int kSmallestRoundDiameter = 6;                  // pixels
+
+}  // namespace
+
+ObjectRecognizer::ObjectRecognizer(world::FieldStructure structure, world::CameraIntrinsics intrinsics,
+                                   RecognitionOptions options, world::HeadGeometry head_geometry)
+    : structure_(std::move(structure)), intrinsics_(intrinsics), options_(options), head_geometry_(head_geometry) {
+  for (auto& row : beacon_) row.fill(-1);
+  goal_.fill(-1);
+  for (std::size_t i = 0; i < structure_.objects.size(); ++i) {
+    const world::FieldObject& object = structure_.objects[i];
+    const int index = static_cast<int>(i);
+    if (object.kind == world::ObjectKind::Beacon && object.bands.size() == 2)
+      beacon_[label_of(object.bands[0].color)][label_of(object.bands[1].color)] = index;
+    else if (object.kind == world::ObjectKind::Goal && !object.bands.empty())
+      goal_[label_of(object.bands[0].color)] = index;
+    else if (object.kind == world::ObjectKind::Ball && ball_ < 0)
+      ball_ = index;
+  }
+  for (auto& list : candidates_) list.reserve(options_.max_candidates_per_color);
+  max_distance_mm_ = std::hypot(structure_.carpet_length_mm, structure_.carpet_width_mm);
+}
+
+FrameObjects ObjectRecognizer::make_output() const {
+  FrameObjects out;
+  out.detections.reserve(structure_.objects.size());
+  out.line_points.reserve(options_.max_line_points);
+  return out;
+}
+
+void ObjectRecognizer::recognize(const RegionExtractor& regions, const color::LabelImage& labels,
+                                 const world::HeadAngles& head, FrameObjects& out) {
+  out.detections.clear();
+  out.line_points.clear();
+  camera_ = world::camera_pose({}, head, {}, head_geometry_);
+  collect_candidates(regions.regions());
+  find_beacons(regions.regions(), labels, out);
+  find_goals(regions.regions(), labels, out);
+  find_ball(regions.regions(), labels, out);
+  find_carpet(regions.regions(), labels, out);
+  find_line_points(labels, out);
+}
+
+void ObjectRecognizer::collect_candidates(std::span<const Region> regions) {
+  for (auto& list : candidates_) list.clear();
+  const int min_pixels = std::min({options_.min_band_pixels, options_.min_goal_pixels, options_.min_ball_pixels});
+  for (std::size_t i = 0; i < regions.size(); ++i) {
+    const Region& region = regions[i];
+    if (region.label >= color::kFieldColorCount || region.pixel_count < min_pixels) continue;
+    const auto color = static_cast<FieldColor>(region.label);
+    if (color == FieldColor::Green || color == FieldColor::White) continue;
+    auto& list = candidates_[region.label];
+    if (list.size() < options_.max_candidates_per_color) list.push_back({static_cast<std::int32_t>(i), false});
+  }
+}
+
+bool ObjectRecognizer::stands_on_pole(const color::LabelImage& labels, const Region& region) const {
+  const int below = region.max_y + 1;
+  if (below >= intrinsics_.height) return false;
+  const auto white = label_of(FieldColor::White);
+  const int margin = std::max(2, region.width() / 2);
+  int inside = 0, outside = 0, outside_span = 0;
+  for (int x = std::max(0, region.min_x - margin); x <= std::min(intrinsics_.width - 1, region.max_x + margin); ++x) {
+    const bool is_white = labels(below, x) == white;
+    if (x >= region.min_x && x <= region.max_x) {
+      inside += is_white;
+    } else {
+      outside += is_white;
+      ++outside_span;
+    }
+  }
+  // A pole is white under the band and nowhere beside it; a line under a goal runs on past its sides.
+  return 2 * inside >= region.width() && 4 * outside < std::max(outside_span, 1);
+}
+
+bool ObjectRecognizer::rests_on_carpet(const color::LabelImage& labels, const Region& region) const {
+  const int below = region.max_y + 1;
+  if (below >= intrinsics_.height) return true;  // the contact is out of view: nothing to check
+  const auto green = label_of(FieldColor::Green), white = label_of(FieldColor::White);
+  int carpet = 0;
+  for (int x = region.min_x; x <= region.max_x; ++x) carpet += labels(below, x) == green || labels(below, x) == white;
+  return 2 * carpet >= region.width();
+}
+
+bool ObjectRecognizer::borders_pink(std::span<const Region> regions, const Region& region) const {
+  for (const Candidate& pink : candidates_[label_of(FieldColor::Pink)]) {
+    const Region& p = regions[static_cast<std::size_t>(pink.region)];
+    const bool columns_overlap = p.min_x <= region.max_x && region.min_x <= p.max_x;
+    const bool rows_touch = p.max_y + 2 >= region.min_y && region.max_y + 2 >= p.min_y;
+    if (columns_overlap && rows_touch) return true;
+  }
+  return false;
+}
+
+bool ObjectRecognizer::touches_border(const Region& region) const {
+  return region.min_x == 0 || region.min_y == 0 || region.max_x == intrinsics_.width - 1 ||
+         region.max_y == intrinsics_.height - 1;
+}
+
+double ObjectRecognizer::camera_height_tolerance(double distance_mm) const {
+  return options_.camera_height_tolerance_mm + options_.camera_height_tolerance_per_mm * distance_mm;
+}
+
+void ObjectRecognizer::find_beacons(std::span<const Region> regions, const color::LabelImage& labels,
+                                    FrameObjects& out) {
+  struct Best {
+    Detection detection;
+    Candidate* pink = nullptr;
+    Candidate* other = nullptr;
+  };
+  std::array<Best, 4> best{};  // by (other color, pink on top)
+  const auto pink_label = label_of(FieldColor::Pink);
+  for (Candidate& pink : candidates_[pink_label]) {
+    const Region& p = regions[static_cast<std::size_t>(pink.region)];
+    if (p.pixel_count < options_.min_band_pixels || fill_ratio(p) < options_.min_fill_ratio) continue;
+    for (FieldColor other_color : {FieldColor::Yellow, FieldColor::Blue}) {
+      for (Candidate& other : candidates_[label_of(other_color)]) {
+        const Region& o = regions[static_cast<std::size_t>(other.region)];
+        if (o.pixel_count < options_.min_band_pixels || fill_ratio(o) < options_.min_fill_ratio) continue;
+        const bool pink_on_top = p.centroid_y < o.centroid_y;
+        const Region& upper = pink_on_top ? p : o;
+        const Region& lower = pink_on_top ? o : p;
+        // Stacked bands: columns overlap, widths alike, the lower band starts where the upper one ends.
+        const int overlap = std::min(p.max_x, o.max_x) - std::max(p.min_x, o.min_x) + 1;
+        const int narrower = std::min(p.width(), o.width()), wider = std::max(p.width(), o.width());
+        if (overlap < (narrower + 1) / 2 || wider > options_.max_band_width_ratio * narrower) continue;
+        const int gap = lower.min_y - upper.max_y - 1;
+        if (gap < -1 || gap > std::max(2, narrower / 2)) continue;
+        const FieldColor bottom_color = pink_on_top ? other_color : FieldColor::Pink;
+        const FieldColor top_color = pink_on_top ? FieldColor::Pink : other_color;
+        const int object_index = beacon_[label_of(bottom_color)][label_of(top_color)];
+        if (object_index < 0) continue;
+        const world::FieldObject& beacon = structure_.objects[static_cast<std::size_t>(object_index)];
+
+        std::array<HeightEdge, 3> edges{};
+        std::size_t edge_count = 0;
+        edges[edge_count++] = {0.5 * (upper.max_y + 1 + lower.min_y), beacon.bands[0].top_mm};
+        if (lower.max_y < intrinsics_.height - 1) edges[edge_count++] = {lower.max_y + 1.0, beacon.bands[0].bottom_mm};
+        if (upper.min_y > 0) edges[edge_count++] = {static_cast<double>(upper.min_y), beacon.bands[1].top_mm};
+        const double u = (p.centroid_x * p.pixel_count + o.centroid_x * o.pixel_count) /
+                             (p.pixel_count + o.pixel_count) + 0.5;
+        const auto ranging = range_from_edges(intrinsics_, camera_, u, std::span(edges.data(), edge_count));
+        if (!ranging || ranging->distance_mm > max_distance_mm_) continue;
+        const double height_error = std::abs(ranging->camera_height_mm - camera_.position.z());
+        const double tolerance = camera_height_tolerance(ranging->distance_mm);
+        if (edge_count >= 2 && height_error > tolerance) continue;
+        const bool clipped = touches_border(p) || touches_border(o);
+        const double expected_width = intrinsics_.fx() * 2 * beacon.radius_mm / ranging->distance_mm;
+        const double width_fit = size_score(0.5 * (p.width() + o.width()), expected_width, options_.max_size_mismatch);
+        if (width_fit <= 0 && !clipped) continue;
+
+        Detection detection;
+        detection.object_index = object_index;
+        detection.kind = world::ObjectKind::Beacon;
+        detection.box = upper.box() | lower.box();
+        detection.bands[0] = coverage_of(labels, lower, bottom_color);
+        detection.bands[1] = coverage_of(labels, upper, top_color);
+        detection.band_count = 2;
+        detection.clipped = clipped;
+        detection.measurement = body_range_bearing(*ranging, beacon.radius_mm);
+        const double measured_height = beacon.bands[1].top_mm - beacon.bands[0].bottom_mm;
+        detection.range_sd_mm = range_error_per_pixel(intrinsics_, ranging->distance_mm, measured_height);
+        const double fill_fit = std::min(1.0, std::min(fill_ratio(p), fill_ratio(o)) / kRectangleFill);
+        const double geometry_fit = edge_count >= 2 ? 1.0 - 0.5 * height_error / tolerance : 0.5;
+        detection.confidence = fill_fit * geometry_fit * (clipped ? kClippedConfidence : std::max(width_fit, 0.1));
+
+        Best& slot = best[(other_color == FieldColor::Blue ? 2 : 0) + (pink_on_top ? 1 : 0)];
+        const int pixels = p.pixel_count + o.pixel_count;
+        const int best_pixels = slot.pink ? regions[static_cast<std::size_t>(slot.pink->region)].pixel_count +
+                                                regions[static_cast<std::size_t>(slot.other->region)].pixel_count
+                                          : 0;
+        if (!slot.pink || detection.confidence * pixels > slot.detection.confidence * best_pixels)
+          slot = {detection, &pink, &other};
+      }
+    }
+  }
+  for (Best& slot : best) {
+    if (!slot.pink) continue;
+    slot.pink->used = slot.other->used = true;
+    out.detections.push_back(slot.detection);
+  }
+}
+
+void ObjectRecognizer::find_goals(std::span<const Region> regions, const color::LabelImage& labels,
+                                  FrameObjects& out) {
+  for (FieldColor color : {FieldColor::Yellow, FieldColor::Blue}) {
+    const int object_index = goal_[label_of(color)];
+    if (object_index < 0) continue;
+    const world::FieldObject& goal = structure_.objects[static_cast<std::size_t>(object_index)];
+    Detection best;
+    int best_pixels = 0;
+    for (const Candidate& candidate : candidates_[label_of(color)]) {
+      const Region& region = regions[static_cast<std::size_t>(candidate.region)];
+      if (candidate.used || region.pixel_count < options_.min_goal_pixels || region.pixel_count <= best_pixels ||
+          fill_ratio(region) < options_.min_fill_ratio)
+        continue;
+      std::array<HeightEdge, 2> edges{};
+      std::size_t edge_count = 0;
+      if (region.max_y < intrinsics_.height - 1) edges[edge_count++] = {region.max_y + 1.0, 0.0};
+      if (region.min_y > 0) edges[edge_count++] = {static_cast<double>(region.min_y), goal.height_mm};
+      const auto ranging = range_from_edges(intrinsics_, camera_, region.centroid_x + 0.5,
+                                            std::span(edges.data(), edge_count));
+      if (!ranging || ranging->distance_mm > max_distance_mm_) continue;
+      const double height_error = std::abs(ranging->camera_height_mm - camera_.position.z());
+      const double tolerance = camera_height_tolerance(ranging->distance_mm);
+      if (edge_count >= 2 && height_error > tolerance) continue;
+      if (stands_on_pole(labels, region) || borders_pink(regions, region)) continue;  // a beacon's band
+      if (!rests_on_carpet(labels, region)) continue;
+      // Seen from any side the goal is no wider than its diagonal.
+      const double widest = intrinsics_.fx() * std::hypot(goal.width_mm, goal.depth_mm) / ranging->distance_mm;
+      if (region.width() > options_.max_size_mismatch * widest) continue;
+      const bool clipped = touches_border(region);
+      best = {};
+      best.object_index = object_index;
+      best.kind = world::ObjectKind::Goal;
+      best.box = region.box();
+      best.bands[0] = coverage_of(labels, region, color);
+      best.band_count = 1;
+      best.clipped = clipped;
+      best.measurement = body_range_bearing(*ranging, 0.5 * goal.depth_mm);
+      best.range_sd_mm = range_error_per_pixel(intrinsics_, ranging->distance_mm, goal.height_mm);
+      const double fill_fit = std::min(1.0, fill_ratio(region) / kRectangleFill);
+      const double geometry_fit = edge_count >= 2 ? 1.0 - 0.5 * height_error / tolerance : 0.5;
+      best.confidence = fill_fit * geometry_fit * (clipped ? kClippedConfidence : 1.0);
+      best_pixels = region.pixel_count;
+    }
+    if (best_pixels > 0) out.detections.push_back(best);
+  }
+}
+
+void ObjectRecognizer::find_ball(std::span<const Region> regions, const color::LabelImage& labels,
+                                 FrameObjects& out) {
+  if (ball_ < 0) return;
+  const world::FieldObject& ball = structure_.objects[static_cast<std::size_t>(ball_)];
+  Detection best;
+  int best_pixels = 0;
+  for (const Candidate& candidate : candidates_[label_of(FieldColor::Orange)]) {
+    const Region& region = regions[static_cast<std::size_t>(candidate.region)];
+    if (region.pixel_count < options_.min_ball_pixels || region.pixel_count <= best_pixels) continue;
+    const bool clipped = touches_border(region);
+    const double aspect = static_cast<double>(region.width()) / region.height();
+    // A disc fills π/4 of its box; only a few pixels across can it look square.
+    const bool square = std::max(region.width(), region.height()) >= kSmallestRoundDiameter &&
+                        fill_ratio(region) > kMaxDiscFill;
+    if (!clipped && (size_score(aspect, 1.0, options_.max_size_mismatch) <= 0 ||
+                     fill_ratio(region) < options_.min_fill_ratio || square))
+      continue;
+    // The disc's centre is the ball's centre, which rests one radius above the carpet.
+    const auto centre = world::intersect_plane(intrinsics_, camera_, region.centroid_x + 0.5, region.centroid_y + 0.5,
+                                               ball.radius_mm);
+    if (!centre) continue;  // above the horizon: not a ball on the carpet
+    const double distance = (*centre - camera_.position).norm();
+    if (distance > max_distance_mm_ || !rests_on_carpet(labels, region)) continue;
+    const double expected_diameter = intrinsics_.fx() * 2 * ball.radius_mm / distance;
+    const double size_fit = size_score(std::max(region.width(), region.height()), expected_diameter,
+                                       options_.max_size_mismatch);
+    if (size_fit <= 0 && !clipped) continue;
+    best = {};
+    best.object_index = ball_;
+    best.kind = world::ObjectKind::Ball;
+    best.box = region.box();
+    best.bands[0] = coverage_of(labels, region, FieldColor::Orange);
+    best.band_count = 1;
+    best.clipped = clipped;
+    best.measurement = world::range_bearing({}, centre->head<2>());
+    // Ground contact: one row moves the centre by about D² / (f · camera height above the centre).
+    best.range_sd_mm = range_error_per_pixel(intrinsics_, centre->head<2>().norm(),
+                                             std::max(camera_.position.z() - ball.radius_mm, 1.0));
+    const double fill_fit = std::min(1.0, fill_ratio(region) / kDiscFill);
+    best.confidence = fill_fit * (clipped ? kClippedConfidence : std::max(size_fit, 0.1));
+    best_pixels = region.pixel_count;
+  }
+  if (best_pixels > 0) out.detections.push_back(best);
+}
+
+void ObjectRecognizer::find_carpet(std::span<const Region> regions, const color::LabelImage& labels,
+                                   FrameObjects& out) const {
+  out.carpet = {};
+  const Region* largest = nullptr;
+  for (const Region& region : regions) {
+    if (region.label != label_of(FieldColor::Green)) continue;
+    out.carpet.pixels += region.pixel_count;
+    if (!largest || region.pixel_count > largest->pixel_count) largest = &region;
+  }
+  if (largest) out.carpet.largest = coverage_of(labels, *largest, FieldColor::Green);
+}
+
+void ObjectRecognizer::find_line_points(const color::LabelImage& labels, FrameObjects& out) const {
+  const auto green = label_of(FieldColor::Green), white = label_of(FieldColor::White);
+  for (int u = options_.line_scan_step / 2; u < intrinsics_.width; u += options_.line_scan_step) {
+    // Bottom to top: a run of white with green right below and right above is a painted line crossing.
+    int white_start = -1;  // lowest white row of the current run, -1 when not inside one after green
+    bool after_green = false;
+    for (int v = intrinsics_.height - 1; v >= 0; --v) {
+      const std::uint8_t label = labels(v, u);
+      if (label == white) {
+        if (after_green && white_start < 0) white_start = v;
+        continue;
+      }
+      if (label == green && white_start >= 0 && white_start - v <= options_.max_line_width_px) {
+        if (out.line_points.size() == options_.max_line_points) return;
+        const double v_mid = 0.5 * (white_start + v + 1) + 0.5;
+        if (const auto ground = world::intersect_plane(intrinsics_, camera_, u + 0.5, v_mid))
+          out.line_points.push_back({static_cast<float>(u + 0.5), static_cast<float>(v_mid), ground->head<2>()});
+      }
+      white_start = -1;
+      after_green = label == green;
+    }
+  }
+}
+
+}  // namespace autocolor::vision

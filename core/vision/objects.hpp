@@ -1,0 +1,130 @@
+#pragma once
+// Recognition of the field's known objects among a frame's regions: two-colored beacons (which color is on top
+// tells them apart), goals, the ball, the carpet and points on the white lines. Every candidate must agree with
+// the structure and the camera model (size, shape, the camera height its edges imply), so clutter stays out.
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core/types.hpp>
+
+#include "core/color/label.hpp"
+#include "core/color/ycbcr.hpp"
+#include "core/vision/regions.hpp"
+#include "core/world/camera.hpp"
+#include "core/world/field.hpp"
+#include "core/world/pose.hpp"
+
+namespace autocolor::vision {
+
+// Paper eq. 4 for one color of a detection: numPixels_l / totalPixels within the bounding rectangle.
+struct ColorCoverage {
+  color::FieldColor color = color::FieldColor::Green;
+  cv::Rect box;
+  int color_pixels = 0;  // pixels labelled `color` inside `box`
+  int box_pixels = 0;    // box area
+
+  double ratio() const { return box_pixels > 0 ? static_cast<double>(color_pixels) / box_pixels : 0.0; }
+};
+
+struct Detection {
+  int object_index = -1;  // into the recognizer's FieldStructure::objects
+  world::ObjectKind kind = world::ObjectKind::Beacon;
+  cv::Rect box;                          // the whole object
+  std::array<ColorCoverage, 2> bands{};  // per colored part, bottom to top; a beacon has two, others one
+  int band_count = 0;
+  double confidence = 0;             // in (0, 1]: how well shape, size and geometry fit the known object
+  world::RangeBearing measurement;   // from the body centre to the object's footprint centre; bearing left positive
+  double range_sd_mm = 0;            // the range error of a one-row error in the object's image height
+  bool clipped = false;              // touches the image border, so part of it is out of view
+
+  std::span<const ColorCoverage> coverage() const { return {bands.data(), static_cast<std::size_t>(band_count)}; }
+};
+
+// The green carpet: all its pixels, and eq. 4 over the box of its largest region.
+struct CarpetObservation {
+  int pixels = 0;
+  ColorCoverage largest;
+};
+
+// A pixel on a white line between green, and where it lies on the carpet in the robot frame.
+struct LinePoint {
+  float u = 0, v = 0;
+  Eigen::Vector2d ground_mm = Eigen::Vector2d::Zero();
+};
+
+struct RecognitionOptions {
+  int min_band_pixels = 5;         // smaller pink/yellow/blue regions are noise
+  int min_goal_pixels = 30;
+  int min_ball_pixels = 4;
+  double min_fill_ratio = 0.45;    // region pixels over its box; hollow or straggly blobs are clutter
+  double max_band_width_ratio = 2.0;
+  double max_size_mismatch = 2.0;  // observed over model-predicted image size, either way
+  // How far the camera height implied by an object's edges may differ from the model's: jitter tilts the camera.
+  double camera_height_tolerance_mm = 20;
+  double camera_height_tolerance_per_mm = 0.03;  // grows with distance: a tilt error δ moves it by D·δ (1.7°)
+  int line_scan_step = 4;      // every n-th column is scanned for line points
+  int max_line_width_px = 16;
+  std::size_t max_line_points = 256;
+  std::size_t max_candidates_per_color = 64;  // beyond this many regions of one color, the rest are ignored
+};
+
+struct FrameObjects {
+  std::vector<Detection> detections;  // at most one per known object
+  std::vector<LinePoint> line_points;
+  CarpetObservation carpet;
+};
+
+// Owns a copy of the structure and its scratch lists; recognize() allocates nothing when `out` came from
+// make_output(). Not thread-safe.
+class ObjectRecognizer {
+ public:
+  explicit ObjectRecognizer(world::FieldStructure structure, world::CameraIntrinsics intrinsics = {},
+                            RecognitionOptions options = {}, world::HeadGeometry head_geometry = {});
+
+  FrameObjects make_output() const;
+
+  // `labels` is the image the regions came from; `head` the head angles at exposure.
+  void recognize(const RegionExtractor& regions, const color::LabelImage& labels, const world::HeadAngles& head,
+                 FrameObjects& out);
+
+  const world::FieldStructure& structure() const { return structure_; }
+  const world::CameraIntrinsics& intrinsics() const { return intrinsics_; }
+  const RecognitionOptions& options() const { return options_; }
+
+ private:
+  struct Candidate {
+    std::int32_t region = -1;
+    bool used = false;
+  };
+  void collect_candidates(std::span<const Region> regions);
+  void find_beacons(std::span<const Region> regions, const color::LabelImage& labels, FrameObjects& out);
+  void find_goals(std::span<const Region> regions, const color::LabelImage& labels, FrameObjects& out);
+  void find_ball(std::span<const Region> regions, const color::LabelImage& labels, FrameObjects& out);
+  void find_carpet(std::span<const Region> regions, const color::LabelImage& labels, FrameObjects& out) const;
+  void find_line_points(const color::LabelImage& labels, FrameObjects& out) const;
+  bool touches_border(const Region& region) const;
+  // Whether a yellow or blue region is a beacon's band rather than a goal: white pole below, pink beside.
+  bool stands_on_pole(const color::LabelImage& labels, const Region& region) const;
+  bool borders_pink(std::span<const Region> regions, const Region& region) const;
+  // Whether carpet (green or white) lies right below a goal's or the ball's region, as for a thing on the floor.
+  bool rests_on_carpet(const color::LabelImage& labels, const Region& region) const;
+  double camera_height_tolerance(double distance_mm) const;
+
+  world::FieldStructure structure_;
+  world::CameraIntrinsics intrinsics_;
+  RecognitionOptions options_;
+  world::HeadGeometry head_geometry_;
+  world::CameraPose camera_;  // of the frame being recognised, in the robot frame
+  // Known objects by color: beacon_[bottom][top], goal_[color], the ball; -1 where the structure has none.
+  std::array<std::array<int, color::kFieldColorCount>, color::kFieldColorCount> beacon_{};
+  std::array<int, color::kFieldColorCount> goal_{};
+  int ball_ = -1;
+  double max_distance_mm_ = 0;  // nothing on the field is farther than the carpet's diagonal
+  std::array<std::vector<Candidate>, color::kFieldColorCount> candidates_;
+};
+
+}  // namespace autocolor::vision

@@ -1,0 +1,303 @@
+#include "core/vision/objects.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "core/vision/object_ranging.hpp"
+#include "tests/support/label_scene.hpp"
+
+namespace autocolor::vision {
+namespace {
+
+using color::FieldColor;
+
+const world::CameraIntrinsics kErs7;
+
+// Ground truth of one object in a rendered scene: its visible pixels per colored band.
+struct Visibility {
+  std::array<int, 2> band_pixels{};
+  bool clipped = false;
+};
+
+std::vector<Visibility> visibility_of(const world::FieldStructure& field, const test::LabelScene& scene) {
+  std::vector<Visibility> visible(field.objects.size());
+  for (int v = 0; v < scene.labels.rows; ++v)
+    for (int u = 0; u < scene.labels.cols; ++u) {
+      const int object = scene.object_index(v, u);
+      if (object < 0) continue;
+      const auto& bands = field.objects[static_cast<std::size_t>(object)].bands;
+      for (std::size_t b = 0; b < bands.size() && b < 2; ++b)
+        if (scene.labels(v, u) == color::label_of(bands[b].color)) ++visible[static_cast<std::size_t>(object)].band_pixels[b];
+      if (u == 0 || v == 0 || u == scene.labels.cols - 1 || v == scene.labels.rows - 1)
+        visible[static_cast<std::size_t>(object)].clipped = true;
+    }
+  return visible;
+}
+
+// An object the recognizer must find: enough of every colored band in view.
+bool detectable(const world::FieldObject& object, const Visibility& visibility) {
+  const int needed = object.kind == world::ObjectKind::Goal ? 60 : 12;
+  for (std::size_t b = 0; b < object.bands.size() && b < 2; ++b)
+    if (visibility.band_pixels[b] < needed) return false;
+  return true;
+}
+
+// Segmentation noise: a share of pixels gets a random label or none.
+void add_label_noise(color::LabelImage& labels, double share, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::uniform_int_distribution<int> label(0, 5);
+  for (auto& pixel : labels)
+    if (unit(rng) < share) pixel = static_cast<std::uint8_t>(unit(rng) < 0.5 ? color::kUnknownLabel : label(rng));
+}
+
+struct KindStats {
+  int detectable = 0, found = 0, detections = 0, false_detections = 0;
+  double max_range_error_over_tolerance = 0, max_bearing_error_over_tolerance = 0;
+  double sum_abs_range_error_ratio = 0, sum_abs_bearing_error_deg = 0;
+  int measured = 0;
+  double precision() const { return detections ? 1.0 - static_cast<double>(false_detections) / detections : 1.0; }
+  double recall() const { return detectable ? static_cast<double>(found) / detectable : 1.0; }
+};
+
+// Range tolerance: two rows of error in the object's image height (each edge ±½ row, a shared band boundary,
+// the cylinder's silhouette) at the true range, plus 2% for the visible surface standing in for the centre.
+// A goal's visible face may be any part of its footprint (a side seen aslant and close), so it gets half the
+// footprint's diagonal instead.
+double range_tolerance(const world::FieldObject& object, double true_range) {
+  switch (object.kind) {
+    case world::ObjectKind::Beacon:
+      return 2 * range_error_per_pixel(kErs7, true_range, object.bands.back().top_mm - object.bands.front().bottom_mm) +
+             0.02 * true_range;
+    case world::ObjectKind::Goal:
+      return 2 * range_error_per_pixel(kErs7, true_range, object.height_mm) +
+             0.5 * std::hypot(object.width_mm, object.depth_mm);
+    default:
+      return 2 * range_error_per_pixel(kErs7, true_range, 260 - object.radius_mm) + 0.02 * true_range;
+  }
+}
+
+// Bearing tolerance: the centroid column within 1.5 pixels; for a goal seen aslant the visible centroid may also
+// lie up to a quarter of its mouth off its footprint centre.
+double bearing_tolerance(const world::FieldObject& object, double true_range) {
+  const double pixels = 1.5 / kErs7.fx();
+  return object.kind == world::ObjectKind::Goal ? pixels + std::atan2(0.25 * object.width_mm, true_range) : pixels;
+}
+
+std::map<world::ObjectKind, KindStats> run_scenes(int scene_count, double noise_share, std::uint64_t seed) {
+  const world::FieldStructure field = test::legged_league_field();
+  ObjectRecognizer recognizer(field, kErs7);
+  RegionExtractor extractor(kErs7.width, kErs7.height);
+  FrameObjects objects = recognizer.make_output();
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> x(-2500, 2500), y(-1700, 1700), heading(-std::numbers::pi, std::numbers::pi),
+      pan(-1.2, 1.2), tilt(-0.4, 0.1);
+  std::map<world::ObjectKind, KindStats> stats;
+  for (int s = 0; s < scene_count; ++s) {
+    const world::Pose2D pose{x(rng), y(rng), heading(rng)};
+    const world::HeadAngles head{pan(rng), tilt(rng)};
+    test::LabelScene scene = test::render_label_scene(field, kErs7, world::camera_pose(pose, head));
+    const std::vector<Visibility> visible = visibility_of(field, scene);
+    add_label_noise(scene.labels, noise_share, rng);
+    extractor.extract(scene.labels);
+    recognizer.recognize(extractor, scene.labels, head, objects);
+    std::vector<bool> found(field.objects.size(), false);
+    for (const Detection& detection : objects.detections) {
+      const auto index = static_cast<std::size_t>(detection.object_index);
+      const world::FieldObject& object = field.objects[index];
+      KindStats& kind = stats[object.kind];
+      ++kind.detections;
+      EXPECT_EQ(detection.kind, object.kind);
+      const bool any_visible = visible[index].band_pixels[0] + visible[index].band_pixels[1] > 0;
+      if (!any_visible || found[index]) {
+        ++kind.false_detections;
+        continue;
+      }
+      found[index] = true;
+      if (detection.clipped || visible[index].clipped) continue;  // range of a clipped object is a lower bound
+      const world::RangeBearing truth = world::range_bearing(pose, object.position);
+      const double range_error = std::abs(detection.measurement.range - truth.range);
+      const double bearing_error = std::abs(world::normalize_angle(detection.measurement.bearing - truth.bearing));
+      kind.max_range_error_over_tolerance =
+          std::max(kind.max_range_error_over_tolerance, range_error / range_tolerance(object, truth.range));
+      kind.max_bearing_error_over_tolerance =
+          std::max(kind.max_bearing_error_over_tolerance, bearing_error / bearing_tolerance(object, truth.range));
+      kind.sum_abs_range_error_ratio += range_error / truth.range;
+      kind.sum_abs_bearing_error_deg += world::rad_to_deg(bearing_error);
+      ++kind.measured;
+    }
+    for (std::size_t i = 0; i < field.objects.size(); ++i) {
+      if (!detectable(field.objects[i], visible[i])) continue;
+      KindStats& kind = stats[field.objects[i].kind];
+      ++kind.detectable;
+      kind.found += found[i];
+    }
+  }
+  return stats;
+}
+
+void report(const std::map<world::ObjectKind, KindStats>& stats) {
+  const char* names[] = {"beacon", "goal", "ball", "robot"};
+  for (const auto& [kind, s] : stats)
+    std::printf("%-7s detectable %4d found %4d detections %4d false %3d  precision %.3f recall %.3f  "
+                "mean |range err| %.1f%%  mean |bearing err| %.2f deg  worst range/tol %.2f bearing/tol %.2f\n",
+                names[static_cast<int>(kind)], s.detectable, s.found, s.detections, s.false_detections, s.precision(),
+                s.recall(), s.measured ? 100 * s.sum_abs_range_error_ratio / s.measured : 0.0,
+                s.measured ? s.sum_abs_bearing_error_deg / s.measured : 0.0, s.max_range_error_over_tolerance,
+                s.max_bearing_error_over_tolerance);
+}
+
+TEST(ObjectRecognizer, FindsEveryKindWithRangeAndBearingWithinPixelTolerancesOnCleanScenes) {
+  const auto stats = run_scenes(300, 0.0, 41);
+  report(stats);
+  for (const auto& [kind, s] : stats) {
+    EXPECT_GE(s.detectable, 20) << "too few scenes show this kind to measure it";
+    EXPECT_EQ(s.false_detections, 0);
+    EXPECT_GE(s.recall(), 0.95);
+    EXPECT_LE(s.max_range_error_over_tolerance, 1.0);
+    EXPECT_LE(s.max_bearing_error_over_tolerance, 1.0);
+  }
+}
+
+TEST(ObjectRecognizer, KeepsPrecisionUnderSegmentationNoise) {
+  const auto stats = run_scenes(300, 0.03, 42);
+  report(stats);
+  for (const auto& [kind, s] : stats) {
+    EXPECT_GE(s.precision(), 0.98);
+    EXPECT_GE(s.recall(), 0.85);
+  }
+}
+
+}  // namespace
+}  // namespace autocolor::vision
+
+namespace autocolor::vision {
+namespace {
+
+// A frame of the pink-over-yellow beacon from the field's centre, as a base for the cases below.
+struct BeaconView {
+  world::FieldStructure field = test::legged_league_field();
+  world::Pose2D pose{0, 0, std::atan2(1950.0, 1350.0)};
+  world::HeadAngles head{0, -0.1};
+  test::LabelScene scene = test::render_label_scene(field, kErs7, world::camera_pose(pose, head));
+};
+
+std::vector<Detection> recognize(const world::FieldStructure& field, const color::LabelImage& labels,
+                                 const world::HeadAngles& head) {
+  ObjectRecognizer recognizer(field, kErs7);
+  RegionExtractor extractor(kErs7.width, kErs7.height);
+  FrameObjects objects = recognizer.make_output();
+  extractor.extract(labels);
+  recognizer.recognize(extractor, labels, head, objects);
+  return objects.detections;
+}
+
+TEST(ObjectRecognizer, WhichColorIsOnTopNamesTheBeacon) {
+  const BeaconView view;
+  auto detections = recognize(view.field, view.scene.labels, view.head);
+  ASSERT_EQ(detections.size(), 1u);
+  EXPECT_EQ(view.field.objects[static_cast<std::size_t>(detections[0].object_index)].id, "beacon-pink-over-yellow");
+  EXPECT_EQ(detections[0].bands[0].color, FieldColor::Yellow);
+  EXPECT_EQ(detections[0].bands[1].color, FieldColor::Pink);
+  // Flip the image upside down: now yellow is on top, which is the other beacon (its range is nonsense, so it
+  // must fail the geometric check rather than be reported as the pink-over-yellow one).
+  color::LabelImage flipped;
+  cv::flip(view.scene.labels, flipped, 0);
+  for (const Detection& d : recognize(view.field, flipped, view.head))
+    EXPECT_NE(view.field.objects[static_cast<std::size_t>(d.object_index)].id, "beacon-pink-over-yellow");
+  // A structure without a yellow-over-pink beacon or with the bands swapped names it accordingly.
+  world::FieldStructure swapped = view.field;
+  std::swap(swapped.objects[0].bands[0].color, swapped.objects[0].bands[1].color);
+  std::swap(swapped.objects[1].bands[0].color, swapped.objects[1].bands[1].color);
+  detections = recognize(swapped, view.scene.labels, view.head);
+  ASSERT_EQ(detections.size(), 1u);
+  EXPECT_EQ(swapped.objects[static_cast<std::size_t>(detections[0].object_index)].id, "beacon-yellow-over-pink");
+}
+
+TEST(ObjectRecognizer, EqFourRatioCountsTheExpectedColorInTheBox) {
+  BeaconView view;
+  auto detections = recognize(view.field, view.scene.labels, view.head);
+  ASSERT_EQ(detections.size(), 1u);
+  const ColorCoverage clean = detections[0].bands[1];
+  EXPECT_GT(clean.ratio(), 0.85);
+  // Relabel every other pixel of the pink band's box as unknown (a map that no longer knows half of pink).
+  color::LabelImage degraded = view.scene.labels.clone();
+  for (int v = clean.box.y; v < clean.box.y + clean.box.height; ++v)
+    for (int u = clean.box.x + (v % 2); u < clean.box.x + clean.box.width; u += 2)
+      if (degraded(v, u) == color::label_of(FieldColor::Pink)) degraded(v, u) = color::kUnknownLabel;
+  const int kept = cv::countNonZero(degraded(clean.box) == color::label_of(FieldColor::Pink));
+  for (const Detection& d : recognize(view.field, degraded, view.head)) {
+    if (d.kind != world::ObjectKind::Beacon) continue;
+    EXPECT_EQ(d.bands[1].color_pixels, cv::countNonZero(degraded(d.bands[1].box) == color::label_of(FieldColor::Pink)));
+    EXPECT_EQ(d.bands[1].box_pixels, d.bands[1].box.area());
+    EXPECT_LT(d.bands[1].ratio(), 0.6 * clean.ratio());
+  }
+  EXPECT_GT(kept, 0);
+}
+
+TEST(ObjectRecognizer, ClutterOffTheFieldAndSpeckleOnItDoNotBecomeObjects) {
+  const world::FieldStructure field = test::legged_league_field();
+  std::mt19937_64 rng(43);
+  std::uniform_real_distribution<double> x(-2500, 2500), y(-1700, 1700), heading(-std::numbers::pi, std::numbers::pi);
+  std::uniform_int_distribution<int> column(0, 200), row(0, 150), size(2, 30), color(2, 5);
+  int false_detections = 0, scenes = 0;
+  for (int s = 0; s < 150; ++s) {
+    const world::Pose2D pose{x(rng), y(rng), heading(rng)};
+    const world::HeadAngles head{0, 0};
+    test::LabelScene scene = test::render_label_scene(field, kErs7, world::camera_pose(pose, head));
+    const std::vector<Visibility> visible = visibility_of(field, scene);
+    // Posters on the walls: blobs of object colors on the background above the horizon. (A goal-shaped blob
+    // standing on the floor at the carpet's edge looks like a goal in one frame; the filter's gate handles that.)
+    const world::CameraPose camera = world::camera_pose(pose, head);
+    for (int b = 0; b < 6; ++b) {
+      const cv::Rect box(column(rng), row(rng), size(rng), size(rng));
+      const cv::Rect clipped_box = box & cv::Rect(0, 0, kErs7.width, kErs7.height);
+      const auto label = static_cast<std::uint8_t>(color(rng));
+      for (int v = clipped_box.y; v < clipped_box.y + clipped_box.height; ++v)
+        for (int u = clipped_box.x; u < clipped_box.x + clipped_box.width; ++u)
+          if (scene.labels(v, u) == color::kUnknownLabel && world::pixel_ray(kErs7, camera, u + 0.5, v + 0.5).z() > 0)
+            scene.labels(v, u) = label;
+    }
+    add_label_noise(scene.labels, 0.03, rng);
+    ++scenes;
+    for (const Detection& d : recognize(field, scene.labels, head)) {
+      const auto& v = visible[static_cast<std::size_t>(d.object_index)];
+      if (v.band_pixels[0] + v.band_pixels[1] == 0) ++false_detections;
+    }
+  }
+  std::printf("clutter: %d false detections in %d scenes with 6 clutter blobs each\n", false_detections, scenes);
+  EXPECT_LE(false_detections, scenes / 50);  // at most one frame in fifty sees a ghost
+}
+
+TEST(ObjectRecognizer, LinePointsLieOnThePaintedLines) {
+  const world::FieldStructure field = test::legged_league_field();
+  ObjectRecognizer recognizer(field, kErs7);
+  RegionExtractor extractor(kErs7.width, kErs7.height);
+  FrameObjects objects = recognizer.make_output();
+  std::mt19937_64 rng(44);
+  std::uniform_real_distribution<double> x(-2500, 2500), y(-1700, 1700), heading(-std::numbers::pi, std::numbers::pi);
+  int points = 0, on_line = 0;
+  for (int s = 0; s < 60; ++s) {
+    const world::Pose2D pose{x(rng), y(rng), heading(rng)};
+    const world::HeadAngles head{0, -0.5};
+    const auto scene = test::render_label_scene(field, kErs7, world::camera_pose(pose, head));
+    extractor.extract(scene.labels);
+    recognizer.recognize(extractor, scene.labels, head, objects);
+    for (const LinePoint& point : objects.line_points) {
+      const world::Pose2D in_field = world::compose(pose, {point.ground_mm.x(), point.ground_mm.y(), 0});
+      // Within a line width plus the ground footprint of one pixel at that distance of the painted centre.
+      world::FieldStructure wider = field;
+      wider.line_width_mm = field.line_width_mm + 2 * point.ground_mm.squaredNorm() / (kErs7.fy() * 260);
+      ++points;
+      on_line += wider.on_line(in_field.position());
+    }
+    EXPECT_GT(objects.carpet.pixels, 0);
+  }
+  std::printf("line points: %d of %d on a line\n", on_line, points);
+  EXPECT_GT(points, 200);
+  EXPECT_GE(on_line, 0.97 * points);
+}
+
+}  // namespace
+}  // namespace autocolor::vision
