@@ -1,0 +1,168 @@
+#include "core/planning/learnability.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace autocolor::planning {
+
+using world::FieldObject;
+using world::ObjectKind;
+
+std::string ViewOptions::validation_error() const {
+  if (head_pans_rad.empty()) return "head_pans_rad: at least one head pan is needed";
+  if (!(min_tilt_rad <= max_tilt_rad)) return "min_tilt_rad must not exceed max_tilt_rad";
+  if (!(min_range_mm >= 0 && min_range_mm < max_range_mm)) return "range: need 0 <= min_range_mm < max_range_mm";
+  if (!(min_inside_share > 0 && min_inside_share <= 1)) return "min_inside_share must lie in (0, 1]";
+  if (!(min_area_px >= 0)) return "min_area_px must not be negative";
+  return {};
+}
+
+namespace {
+
+constexpr double kTouchToleranceMm = 1.0;
+
+bool touches(const world::ColorBand& a, const world::ColorBand& b) {
+  return std::abs(a.top_mm - b.bottom_mm) <= kTouchToleranceMm || std::abs(b.top_mm - a.bottom_mm) <= kTouchToleranceMm;
+}
+
+// Radius of the disc on the carpet that the object's footprint fits in.
+double footprint_radius(const FieldObject& object) {
+  switch (object.kind) {
+    case ObjectKind::Beacon:
+    case ObjectKind::Ball: return object.radius_mm;
+    case ObjectKind::Goal:
+    case ObjectKind::Robot: return 0.5 * std::hypot(object.width_mm, object.depth_mm);
+  }
+  return 0;
+}
+
+// Points whose projections bound the band's silhouette.
+std::vector<Eigen::Vector3d> band_outline(const FieldObject& object, const world::ColorBand& band,
+                                          const Eigen::Vector2d& camera_xy) {
+  std::vector<Eigen::Vector3d> points;
+  const auto add = [&points, &band](const Eigen::Vector2d& xy) {
+    points.emplace_back(xy.x(), xy.y(), band.bottom_mm);
+    points.emplace_back(xy.x(), xy.y(), band.top_mm);
+  };
+  if (object.kind == ObjectKind::Goal || object.kind == ObjectKind::Robot) {
+    const Eigen::Vector2d facing(std::cos(object.facing_rad), std::sin(object.facing_rad));
+    const Eigen::Vector2d across(-facing.y(), facing.x());
+    for (double f : {-0.5, 0.5})
+      for (double a : {-0.5, 0.5}) add(object.position + f * object.depth_mm * facing + a * object.width_mm * across);
+  } else {
+    // A vertical cylinder: its left and right silhouette edges and its nearest line.
+    Eigen::Vector2d towards_camera = camera_xy - object.position;
+    const double distance = towards_camera.norm();
+    towards_camera = distance > 1e-9 ? Eigen::Vector2d(towards_camera / distance) : Eigen::Vector2d::UnitX();
+    const Eigen::Vector2d across(-towards_camera.y(), towards_camera.x());
+    add(object.position + object.radius_mm * across);
+    add(object.position - object.radius_mm * across);
+    add(object.position + object.radius_mm * towards_camera);
+  }
+  return points;
+}
+
+bool occluded_by_another(const world::FieldStructure& field, int object, const world::ColorBand& band,
+                         const Eigen::Vector2d& camera_xy) {
+  const Eigen::Vector2d target = field.objects[object].position;
+  const Eigen::Vector2d along = target - camera_xy;
+  const double length_squared = along.squaredNorm();
+  if (length_squared < 1e-9) return false;
+  for (int other = 0; other < static_cast<int>(field.objects.size()); ++other) {
+    if (other == object) continue;
+    const FieldObject& occluder = field.objects[other];
+    if (occluder.top_mm() <= band.bottom_mm) continue;  // too low to hide the band
+    const double t = (occluder.position - camera_xy).dot(along) / length_squared;
+    if (t <= 0 || t >= 1) continue;
+    if ((camera_xy + t * along - occluder.position).norm() < footprint_radius(occluder)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool band_offers_color(const FieldObject& object, int band, ColorSet known) {
+  const world::ColorBand& target = object.bands.at(static_cast<std::size_t>(band));
+  for (int other = 0; other < static_cast<int>(object.bands.size()); ++other) {
+    if (other == band) continue;
+    const world::ColorBand& neighbour = object.bands[static_cast<std::size_t>(other)];
+    if (touches(target, neighbour) && neighbour.color != target.color && !known.contains(neighbour.color)) return false;
+  }
+  const bool lowest_band = std::all_of(object.bands.begin(), object.bands.end(), [&target](const world::ColorBand& b) {
+    return b.bottom_mm >= target.bottom_mm;
+  });
+  if (object.kind == ObjectKind::Beacon && lowest_band && target.bottom_mm > kTouchToleranceMm &&
+      !known.contains(FieldColor::White))
+    return false;  // the white pole below it
+  return true;
+}
+
+BandView view_band(const world::FieldStructure& field, int object, int band, const world::Pose2D& body,
+                   double pan_rad, const ViewOptions& options) {
+  const FieldObject& target = field.objects.at(static_cast<std::size_t>(object));
+  const world::ColorBand& colored = target.bands.at(static_cast<std::size_t>(band));
+  BandView view;
+  view.object = object;
+  view.band = band;
+
+  // Tilt the head so the band's middle sits on the optical axis, within the head's range.
+  const world::CameraPose level = world::camera_pose(body, {pan_rad, 0}, {}, options.head_geometry);
+  const Eigen::Vector2d level_xy = level.position.head<2>();
+  const double height_above_camera = 0.5 * (colored.bottom_mm + colored.top_mm) - level.position.z();
+  const double tilt = std::clamp(std::atan2(height_above_camera, (target.position - level_xy).norm()),
+                                 options.min_tilt_rad, options.max_tilt_rad);
+  view.head = {pan_rad, tilt};
+  const world::CameraPose camera = world::camera_pose(body, view.head, {}, options.head_geometry);
+  const Eigen::Vector2d camera_xy = camera.position.head<2>();
+  view.range_mm = (target.position - camera_xy).norm();
+
+  double u_min = INFINITY, u_max = -INFINITY, v_min = INFINITY, v_max = -INFINITY;
+  for (const Eigen::Vector3d& point : band_outline(target, colored, camera_xy)) {
+    const auto pixel = world::project(options.intrinsics, camera, point);
+    if (!pixel) return view;  // partly behind the camera: not in view
+    u_min = std::min(u_min, pixel->x());
+    u_max = std::max(u_max, pixel->x());
+    v_min = std::min(v_min, pixel->y());
+    v_max = std::max(v_max, pixel->y());
+  }
+  const double box_area = (u_max - u_min) * (v_max - v_min);
+  const double inside_width = std::max(0.0, std::min(u_max, double(options.intrinsics.width)) - std::max(u_min, 0.0));
+  const double inside_height =
+      std::max(0.0, std::min(v_max, double(options.intrinsics.height)) - std::max(v_min, 0.0));
+  view.area_px = inside_width * inside_height;
+  view.inside_share = box_area > 0 ? view.area_px / box_area : 0;
+  view.occluded = occluded_by_another(field, object, colored, camera_xy);
+  view.usable = view.range_mm >= options.min_range_mm && view.range_mm <= options.max_range_mm &&
+                view.inside_share >= options.min_inside_share && view.area_px >= options.min_area_px &&
+                !view.occluded;
+  return view;
+}
+
+std::vector<BandView> usable_views(const world::FieldStructure& field, FieldColor color, const world::Pose2D& body,
+                                   const ViewOptions& options) {
+  std::vector<BandView> views;
+  for (int object = 0; object < static_cast<int>(field.objects.size()); ++object) {
+    const FieldObject& candidate = field.objects[static_cast<std::size_t>(object)];
+    for (int band = 0; band < static_cast<int>(candidate.bands.size()); ++band) {
+      if (candidate.bands[static_cast<std::size_t>(band)].color != color) continue;
+      for (double pan : options.head_pans_rad) {
+        BandView view = view_band(field, object, band, body, pan, options);
+        if (view.usable) views.push_back(view);
+      }
+    }
+  }
+  return views;
+}
+
+std::optional<BandView> best_learnable_view(const world::FieldStructure& field, FieldColor color, ColorSet known,
+                                            const world::Pose2D& body, const ViewOptions& options) {
+  std::optional<BandView> best;
+  for (const BandView& view : usable_views(field, color, body, options)) {
+    if (!band_offers_color(field.objects[static_cast<std::size_t>(view.object)], view.band, known)) continue;
+    if (!best || view.area_px > best->area_px) best = view;
+  }
+  return best;
+}
+
+}  // namespace autocolor::planning

@@ -1,0 +1,67 @@
+#pragma once
+// Where a color can be learned, from the structure alone: the geometric check of the feasibility model.
+//
+// The structure rule: a colored part (band) of an object offers its color to a robot that knows `known` when
+// every part touching it on that object has a color in `known` (a beacon's band touches its other band, and its
+// lowest band touches the white pole). The learner takes the pixels of the band's projected region; a touching
+// part of an unknown color spills into that region under any pose error and cannot be told apart.
+// On the legged-league field every pink band touches a yellow or blue band, so pink is never learnable first;
+// the goals' single-colored parts make yellow and blue learnable with only the scanned colors known.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/planning/color_set.hpp"
+#include "core/world/camera.hpp"
+#include "core/world/field.hpp"
+#include "core/world/pose.hpp"
+
+namespace autocolor::planning {
+
+// When a band counts as seen well enough to learn from.
+struct ViewOptions {
+  world::CameraIntrinsics intrinsics;
+  world::HeadGeometry head_geometry;
+  // Head pans tried at each pose (rad, left positive). Only the body heading by default: the paper's 12 heading
+  // cells mean the heading decides what is seen, and the learner looks straight ahead.
+  std::vector<double> head_pans_rad = {0.0};
+  double min_tilt_rad = world::deg_to_rad(-55), max_tilt_rad = world::deg_to_rad(30);  // the ERS-7 head's range
+  double min_range_mm = 250, max_range_mm = 4000;  // nearer: the gait's jitter smears it; farther: too few pixels
+  double min_inside_share = 0.85;  // of the band's projected box inside the image ("fully or mostly within")
+  double min_area_px = 60;         // of the band's projected box inside the image
+
+  // Empty when valid, else what is wrong.
+  std::string validation_error() const;
+};
+
+// How one band of one object appears from a pose.
+struct BandView {
+  int object = -1, band = -1;  // indices into FieldStructure::objects and FieldObject::bands
+  world::HeadAngles head;      // the head angles it was seen with
+  double range_mm = 0;         // from the camera to the object's axis, on the carpet plane
+  double area_px = 0;          // projected box inside the image
+  double inside_share = 0;     // of the projected box inside the image
+  bool occluded = false;       // another object stands between the camera and it
+  bool usable = false;         // all of the options' conditions hold
+};
+
+// Whether band `band` of `object` offers its color to a robot knowing `known` (the structure rule above).
+bool band_offers_color(const world::FieldObject& object, int band, ColorSet known);
+
+// The view of band `band` of object `object` from the body pose with the head panned by `pan_rad` and tilted
+// to centre the band vertically.
+BandView view_band(const world::FieldStructure& field, int object, int band, const world::Pose2D& body,
+                   double pan_rad, const ViewOptions& options);
+
+// Every usable view (over the options' head pans) of a band of color `color`, regardless of what is known.
+std::vector<BandView> usable_views(const world::FieldStructure& field, FieldColor color, const world::Pose2D& body,
+                                   const ViewOptions& options);
+
+// The best (largest) usable view of a band that offers `color` to a robot knowing `known`, or nothing.
+std::optional<BandView> best_learnable_view(const world::FieldStructure& field, FieldColor color, ColorSet known,
+                                            const world::Pose2D& body, const ViewOptions& options);
+
+}  // namespace autocolor::planning

@@ -1,0 +1,66 @@
+#include "core/planning/path_evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace autocolor::planning {
+
+std::string PathOptions::validation_error() const {
+  if (!(min_success_probability >= 0 && min_success_probability <= 1)) return "min_success_probability must lie in [0, 1]";
+  if (!(heading_weight_mm_per_rad >= 0)) return "heading_weight_mm_per_rad must not be negative";
+  return {};
+}
+
+PathEvaluator::PathEvaluator(const FeasibilityModel& feasibility, const MotionErrorModel& motion_error,
+                             const PathOptions& options)
+    : feasibility_(feasibility), motion_error_(motion_error), options_(options) {}
+
+double PathEvaluator::cost(const PoseError& error) const {
+  return std::hypot(error.x_mm, error.y_mm) + options_.heading_weight_mm_per_rad * error.theta_rad;
+}
+
+PathState PathEvaluator::step(const PathState& from, const world::Pose2D& target, FieldColor color,
+                              double* step_probability) const {
+  const PoseError added = motion_error_.predict(world::between(target, from.believed), from.known);
+  PathState next;
+  next.believed = target;
+  next.error = {std::hypot(from.error.x_mm, added.x_mm), std::hypot(from.error.y_mm, added.y_mm),
+                std::hypot(from.error.theta_rad, added.theta_rad)};
+  next.known = from.known.with(color);
+
+  const PoseGrid& grid = feasibility_.grid();
+  const auto at = [&](const world::Pose2D& offset) {
+    return feasibility_.probability(grid.cell_of(world::compose(target, offset)), color, from.known);
+  };
+  const PoseError& e = next.error;
+  double probability = at({});
+  for (const world::Pose2D& offset : {world::Pose2D{e.x_mm, 0, 0}, world::Pose2D{-e.x_mm, 0, 0},
+                                      world::Pose2D{0, e.y_mm, 0}, world::Pose2D{0, -e.y_mm, 0},
+                                      world::Pose2D{0, 0, e.theta_rad}, world::Pose2D{0, 0, -e.theta_rad}}) {
+    if (probability == 0) break;
+    probability = std::min(probability, at(offset));
+  }
+  next.probability = from.probability * probability;
+  if (step_probability) *step_probability = probability;
+  return next;
+}
+
+Plan PathEvaluator::evaluate(const world::Pose2D& start_pose,
+                             const std::vector<std::pair<world::Pose2D, FieldColor>>& steps) const {
+  Plan plan;
+  PathState state = start(start_pose);
+  for (const auto& [target, color] : steps) {
+    PlanStep planned;
+    state = step(state, target, color, &planned.success_probability);
+    planned.color = color;
+    planned.cell = feasibility_.grid().cell_of(target);
+    planned.target = target;
+    planned.expected_error = state.error;
+    plan.steps.push_back(planned);
+  }
+  plan.success_probability = state.probability;
+  plan.cost = cost(state.error);
+  return plan;
+}
+
+}  // namespace autocolor::planning

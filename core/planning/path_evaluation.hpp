@@ -1,0 +1,77 @@
+#pragma once
+// Evaluating a motion sequence (paper §V-B3): the MEM gives the error each move adds, the FM the chance of
+// learning the step's color where the robot actually ends up.
+//
+// - The move of a step is commanded from where the robot believes it is (the previous target, or the start) to
+//   the step's target; the MEM predicts its error from that move and the colors known while making it.
+// - Errors accumulate per axis as a root sum of squares (independent errors): E_k = sqrt(E_{k-1}² + e_k²).
+// - "The vector sum of the error and the target pose provides the actual pose": the actual pose lies within
+//   ±E_k of the target, so the step's success probability is the FM's smallest probability over the target and
+//   the six poses displaced by ±E_k along each axis of the robot's frame (the color must be learnable wherever
+//   within its expected error the robot stands). This never exceeds the FM's value at the target itself.
+// - A path's success probability is the product of its steps'; its cost is the final error,
+//   hypot(E_x, E_y) + heading_weight · E_θ. Both only worsen as a path grows, which makes pruning exact.
+
+#include <string>
+#include <vector>
+
+#include "core/planning/color_set.hpp"
+#include "core/planning/feasibility_model.hpp"
+#include "core/planning/motion_error_model.hpp"
+#include "core/world/pose.hpp"
+
+namespace autocolor::planning {
+
+struct PathOptions {
+  double min_success_probability = 0.5;   // paths below this are not "high probability of success"
+  double heading_weight_mm_per_rad = 1000;  // 1 rad of heading error costs as much as 1 m of position error
+
+  std::string validation_error() const;  // empty when valid
+};
+
+struct PlanStep {
+  FieldColor color = FieldColor::Yellow;
+  int cell = -1;                     // the FM cell of the target
+  world::Pose2D target;              // where the robot is sent to learn `color`
+  double success_probability = 0;    // of this step, at the actual pose
+  PoseError expected_error;          // accumulated, on arriving at the target
+};
+
+struct Plan {
+  std::vector<PlanStep> steps;
+  double success_probability = 0;  // product over the steps
+  double cost = 0;                 // of the final accumulated error
+};
+
+// What is known and expected after some steps of a path.
+struct PathState {
+  world::Pose2D believed;  // where the robot believes it stands: the last target, or the start
+  PoseError error;         // accumulated expected error
+  double probability = 1;  // product of the steps' success probabilities so far
+  ColorSet known = kKnownBeforeMoving;
+};
+
+class PathEvaluator {
+ public:
+  // Keeps references: the models must outlive the evaluator.
+  PathEvaluator(const FeasibilityModel& feasibility, const MotionErrorModel& motion_error, const PathOptions& options);
+
+  PathState start(const world::Pose2D& start_pose) const { return {start_pose, {}, 1.0, kKnownBeforeMoving}; }
+  // The state after moving from `from` to `target` and learning `color` there; `step_probability` receives the
+  // step's own success probability when not null.
+  PathState step(const PathState& from, const world::Pose2D& target, FieldColor color,
+                 double* step_probability = nullptr) const;
+  double cost(const PoseError& error) const;
+  const PathOptions& options() const { return options_; }
+  const FeasibilityModel& feasibility() const { return feasibility_; }
+
+  // Evaluates a whole path of (target, color) steps from the start.
+  Plan evaluate(const world::Pose2D& start_pose, const std::vector<std::pair<world::Pose2D, FieldColor>>& steps) const;
+
+ private:
+  const FeasibilityModel& feasibility_;
+  const MotionErrorModel& motion_error_;
+  PathOptions options_;
+};
+
+}  // namespace autocolor::planning
