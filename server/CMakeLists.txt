@@ -1,5 +1,7 @@
 add_subdirectory(daemon)
 add_executable(autocolor main.cpp)
 target_sources(autocolor PRIVATE cli/sim_command.cpp)
+target_sources(autocolor PRIVATE cli/serve_command.cpp)
+target_link_libraries(autocolor PRIVATE autocolor::daemon)
 target_link_libraries(autocolor PRIVATE autocolor::sim autocolor::sources nlohmann_json::nlohmann_json)
 target_link_libraries(autocolor PRIVATE autocolor::options autocolor::color CLI11::CLI11)

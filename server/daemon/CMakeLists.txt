@@ -21,7 +21,11 @@ autocolor_library(daemon
     jobs.cpp
     metrics.cpp
     relearn_job.cpp
+    resource_paths.cpp
     robot_loop.cpp
+    simulated_source.cpp
+    store_persistence.cpp
     stream_channels.cpp
-  PUBLIC autocolor::agent autocolor::color autocolor::illumination
+  PUBLIC autocolor::agent autocolor::color autocolor::illumination autocolor::sim autocolor::store
   PRIVATE autocolor_live_stream PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
+set_source_files_properties(resource_paths.cpp PROPERTIES COMPILE_DEFINITIONS "AUTOCOLOR_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

@@ -89,6 +89,7 @@ Daemon::Daemon(const DaemonOptions& options, DaemonParts parts) {
   if (!parts.robot) throw std::invalid_argument("the daemon needs a robot");
   impl_ = std::make_unique<Impl>(options, std::move(parts));
   Impl& d = *impl_;
+  if (d.parts.on_event) d.events.set_listener(d.parts.on_event);
   auto start = d.starting_illumination();
 
   d.loop = std::make_unique<RobotLoop>(*d.parts.robot, d.parts.simulation, options.loop,
@@ -105,6 +106,7 @@ Daemon::Daemon(const DaemonOptions& options, DaemonParts parts) {
                            options.max_body_bytes};
   d.http = std::make_unique<HttpApi>(http_options, ApiContext{d.snapshots, d.commands, d.events, d.metrics, d.catalog,
                                                               d.jobs, d.parts.simulation, d.stream.get(),
+                                                              d.parts.field ? &*d.parts.field : nullptr,
                                                               options.loop.speed, options.seed});
   d.events.append(EventLevel::Info, "daemon", "started with " + d.starting_map);
   d.loop->start();

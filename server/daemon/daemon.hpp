@@ -4,10 +4,14 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/agent/robot.hpp"
+#include "core/world/field.hpp"
+#include "server/daemon/event_log.hpp"
 #include "server/daemon/illumination_catalog.hpp"
 #include "server/daemon/robot_loop.hpp"
 
@@ -32,6 +36,8 @@ struct DaemonParts {
   std::unique_ptr<agent::Robot> robot;
   SimulationAccess* simulation = nullptr;            // the same object as robot when simulated, else null
   IlluminationPersistence* persistence = nullptr;     // the store; null keeps illuminations in memory
+  std::optional<world::FieldStructure> field;          // the field the robot is given (simulation: the scenario's)
+  std::function<void(const Event&)> on_event;          // sees every event (the store's writer); may be empty
 };
 
 class Daemon {

@@ -115,6 +115,23 @@ Json event_json(const Event& event) {
           {"message", event.message}};
 }
 
+Json field_json(const world::FieldStructure& field) {
+  Json segments = Json::array(), circles = Json::array(), objects = Json::array();
+  for (const auto& line : field.line_segments) segments.push_back({line.from.x(), line.from.y(), line.to.x(), line.to.y()});
+  for (const auto& circle : field.line_circles) circles.push_back({circle.centre.x(), circle.centre.y(), circle.radius_mm});
+  for (const auto& object : field.objects) {
+    Json colors = Json::array();
+    for (auto band = object.bands.rbegin(); band != object.bands.rend(); ++band) colors.push_back(color::name_of(band->color));
+    objects.push_back({{"id", object.id}, {"x_mm", object.position.x()}, {"y_mm", object.position.y()},
+                       {"radius_mm", object.radius_mm}, {"width_mm", object.width_mm}, {"depth_mm", object.depth_mm},
+                       {"colors", colors}, {"landmark", object.is_landmark}});
+  }
+  return {{"carpet_length_mm", field.carpet_length_mm}, {"carpet_width_mm", field.carpet_width_mm},
+          {"play_length_mm", field.play_length_mm},     {"play_width_mm", field.play_width_mm},
+          {"line_width_mm", field.line_width_mm},       {"line_segments", segments},
+          {"line_circles", circles},                    {"objects", objects}};
+}
+
 bool same_secret(const std::string& a, const std::string& b) {
   if (a.size() != b.size()) return false;
   unsigned char difference = 0;
@@ -178,6 +195,7 @@ struct HttpApi::Impl {
     }
     body["speed"] = context.speed;
     body["stream_clients"] = context.stream ? context.stream->stats().clients : 0;
+    body["stream_port"] = context.stream ? Json(context.stream->port()) : Json(nullptr);
     body["auth_required"] = !options.token.empty();
     body["simulated"] = context.simulation != nullptr;
     Json running = nullptr;
@@ -245,7 +263,7 @@ struct HttpApi::Impl {
     }
     const auto lux = number_field(*body, "lux", 10, 100000, res);
     if (!lux) return;
-    const auto cct = number_field(*body, "cct", 1500, 15000, res);
+    const auto cct = number_field(*body, "cct", scenario::kMinCctK, scenario::kMaxCctK, res);
     if (!cct) return;
     ChangeLighting command{{*lux, *cct}, LightingChange::Step, 0};
     if (body->contains("mode")) {
@@ -412,6 +430,13 @@ struct HttpApi::Impl {
         return;
       }
       send_json(res, 200, job_json(*job));
+    });
+    server.Get(v1 + "/field", [this](const httplib::Request&, httplib::Response& res) {
+      if (!context.field) {
+        send_error(res, 404, "no_field", "this source has no known field structure");
+        return;
+      }
+      send_json(res, 200, field_json(*context.field));
     });
     server.Get(v1 + "/colormap/slice", [this](const auto& req, auto& res) { colormap_slice(req, res); });
     server.Get(v1 + "/events", [this](const auto& req, auto& res) { events(req, res); });

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "core/world/field.hpp"
 #include "server/daemon/commands.hpp"
 #include "server/daemon/event_log.hpp"
 #include "server/daemon/illumination_catalog.hpp"
@@ -36,6 +37,7 @@ struct ApiContext {
   JobRunner& jobs;
   const SimulationAccess* simulation = nullptr;
   const LiveStreamServer* stream = nullptr;  // for client figures; may be null
+  const world::FieldStructure* field = nullptr;  // the field the robot is given, for the map; may be null
   double speed = 1.0;
   std::uint64_t seed = 0;
 };

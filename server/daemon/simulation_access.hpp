@@ -7,13 +7,11 @@
 
 #include "core/color/training.hpp"
 #include "core/world/pose.hpp"
+#include "robot/scenario/lighting_schedule.hpp"
 
 namespace autocolor::daemon {
 
-struct Lighting {
-  double lux = 1000;
-  double cct_k = 3500;  // correlated color temperature
-};
+using Lighting = scenario::Lighting;
 
 enum class LightingChange { Step, Ramp };
 

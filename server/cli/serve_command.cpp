@@ -1,0 +1,157 @@
+#include "server/cli/serve_command.hpp"
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <pthread.h>
+#include <stdexcept>
+#include <string>
+
+#include "db/store.hpp"
+#include "robot/scenario/scenario.hpp"
+#include "server/daemon/daemon.hpp"
+#include "server/daemon/resource_paths.hpp"
+#include "server/daemon/simulated_source.hpp"
+#include "server/daemon/store_persistence.hpp"
+
+namespace autocolor::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ServeArguments {
+  std::string source = "sim";
+  std::string scenario;
+  std::string camera;
+  std::string folder;
+  std::string db = "autocolor-data/autocolor.sqlite";
+  std::string listen = "127.0.0.1";
+  std::uint16_t http_port = 8080;
+  std::uint16_t ws_port = 8765;
+  double speed = 1.0;
+  std::string token;
+  std::string web_root;
+  std::uint64_t seed = 1;
+};
+
+// SIGINT and SIGTERM are blocked in every thread and taken by sigwait in the main one, so no handler runs
+// inside a thread holding a lock.
+sigset_t block_stop_signals() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  return signals;
+}
+
+void run_serve(const ServeArguments& arguments) {
+  if (arguments.source != "sim") {
+    throw UsageError("--source " + arguments.source +
+                     ": the camera and recorded-folder sources are not built into this version yet; use --source sim");
+  }
+  const fs::path scenario_path = arguments.scenario.empty()
+                                     ? daemon::find_in_tree("robot/scenarios/default.json").value_or("robot/scenarios/default.json")
+                                     : fs::path(arguments.scenario);
+  if (!fs::exists(scenario_path)) throw UsageError("--scenario: " + scenario_path.string() + " does not exist");
+  const fs::path web_root =
+      arguments.web_root.empty() ? daemon::find_in_tree("web/public/index.html").value_or("web/public/index.html").parent_path().parent_path()
+                                 : fs::path(arguments.web_root);
+  if (!fs::exists(web_root / "public" / "index.html")) {
+    throw UsageError("--web-root: " + web_root.string() + " has no public/index.html (the dashboard)");
+  }
+
+  daemon::DaemonOptions options;
+  options.listen_address = arguments.listen;
+  options.http_port = arguments.http_port;
+  options.ws_port = arguments.ws_port;
+  options.token = arguments.token;
+  options.web_root = web_root;
+  options.loop.speed = arguments.speed;
+  options.seed = arguments.seed;
+  if (const std::string error = daemon::validation_error(options); !error.empty()) throw UsageError(error);
+
+  const scenario::Scenario scenario = scenario::load_scenario(scenario_path);
+  const fs::path db_path = fs::absolute(arguments.db);
+  if (db_path.has_parent_path()) fs::create_directories(db_path.parent_path());
+  db::Store store(db_path);
+  daemon::StorePersistence persistence(store);
+  daemon::StoreEventWriter event_writer(store);
+  const auto run = store.begin_run(
+      {"serve", scenario_path.string(), arguments.seed,
+       std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count()});
+
+  std::cout << "autocolor serve: simulated ERS-7 on " << scenario_path.string() << " (seed " << arguments.seed
+            << ", speed ×" << arguments.speed << ")\n"
+            << "  database   " << db_path.string() << "\n"
+            << "  learning   " << daemon::kBaselineOrigin << " (" << daemon::kBaselineFrameCount
+            << " frames) until autonomous learning lands\n"
+            << std::flush;
+
+  const sigset_t stop_signals = block_stop_signals();
+  auto source = std::make_unique<daemon::SimulatedSource>(scenario, arguments.seed);
+  daemon::DaemonParts parts;
+  parts.simulation = source.get();
+  parts.robot = std::move(source);
+  parts.persistence = &persistence;
+  parts.field = scenario.field;
+  parts.on_event = [&event_writer](const daemon::Event& event) { event_writer.enqueue(event); };
+  daemon::Daemon server(options, std::move(parts));
+
+  std::cout << "  color map  " << server.starting_map() << "\n"
+            << "  dashboard  http://" << arguments.listen << ":" << server.http_port() << "/\n"
+            << "  stream     ws://" << arguments.listen << ":" << server.ws_port() << " (foxglove.websocket.v1)\n"
+            << (arguments.token.empty() ? "" : "  token      required for POST/DELETE and the stream\n")
+            << "Ctrl-C stops.\n"
+            << std::flush;
+
+  int received = 0;
+  sigwait(&stop_signals, &received);
+  std::cout << "autocolor serve: " << (received == SIGINT ? "SIGINT" : "SIGTERM") << ", stopping\n" << std::flush;
+  server.stop();
+  store.finish_run(run,
+                   std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count(),
+                   {{"stopped_by", received == SIGINT ? "SIGINT" : "SIGTERM"}});
+  std::cout << "autocolor serve: stopped\n" << std::flush;
+}
+
+}  // namespace
+
+void add_serve_command(CLI::App& app) {
+  auto arguments = std::make_shared<ServeArguments>();
+  CLI::App* serve = app.add_subcommand("serve", "Run the robot daemon: REST API and dashboard, live Foxglove stream");
+  serve->add_option("--source", arguments->source, "Frame source: sim (camera and folder come later)")
+      ->check(CLI::IsMember({"sim", "camera", "folder"}));
+  serve->add_option("--scenario", arguments->scenario, "Scenario file for the simulated source (default robot/scenarios/default.json)");
+  serve->add_option("--camera", arguments->camera, "Camera device or URL for --source camera");
+  serve->add_option("--folder", arguments->folder, "Recorded folder for --source folder");
+  serve->add_option("--db", arguments->db, "SQLite file of the store (created if missing)")->capture_default_str();
+  serve->add_option("--listen", arguments->listen, "Address to listen on (not loopback: needs --token)")->capture_default_str();
+  serve->add_option("--http-port", arguments->http_port, "Port of the REST API and dashboard (0: any free one)")->capture_default_str();
+  serve->add_option("--ws-port", arguments->ws_port, "Port of the live stream (0: any free one)")->capture_default_str();
+  serve->add_option("--speed", arguments->speed, "Simulated seconds per wall second")->capture_default_str();
+  serve->add_option("--token", arguments->token, "Secret for mutating calls and the stream");
+  serve->add_option("--web-root", arguments->web_root, "Folder holding the dashboard (public/ and node_modules/)");
+  serve->add_option("--seed", arguments->seed, "Seed of the simulation and learning")->capture_default_str();
+  serve->callback([arguments] {
+    try {
+      run_serve(*arguments);
+    } catch (const UsageError& error) {
+      std::cerr << "error: " << error.what() << "\n";
+      std::exit(2);
+    } catch (const std::exception& error) {
+      std::cerr << "error: " << error.what() << "\n";
+      std::exit(1);
+    }
+  });
+}
+
+}  // namespace autocolor::cli

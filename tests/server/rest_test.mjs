@@ -1,0 +1,145 @@
+// REST API of `autocolor serve` on a real loopback port (docs/api.md).
+import assert from "node:assert/strict";
+import { after, before, test } from "node:test";
+
+import { eventually, json, startDaemon } from "./daemon_process.mjs";
+
+let daemon;
+before(async () => { daemon = await startDaemon(); });
+after(async () => { await daemon?.stop(); });
+
+const get = (path) => fetch(daemon.base + path);
+const post = (path, body) => fetch(daemon.base + path, { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
+
+test("status reports the simulated source running at the camera's rate from the baseline map", async () => {
+  const status = await eventually(async () => {
+    const s = await json(await get("/api/v1/status"));
+    return s.frame > 60 && s.frame_rate_hz > 0 ? s : null;
+  }, { what: "60 frames" });
+  assert.equal(status.source, "simulated");
+  assert.equal(status.state, "running");
+  assert.ok(status.frame_rate_hz > 20 && status.frame_rate_hz < 40, `30 Hz × speed 1, got ${status.frame_rate_hz}`);
+  assert.match(status.color_map_origin, /baseline map from simulator labels/);
+  assert.deepEqual(status.lighting, { lux: 1000, cct_k: 3500 });
+  assert.ok(status.current_illumination && status.current_illumination.id >= 1);
+  assert.ok(status.true_pose && Number.isFinite(status.true_pose.x_mm));
+  assert.equal(status.stream_port, daemon.wsPort);
+});
+
+test("the baseline illumination is listed, in use, with a model for every field color it saw", async () => {
+  const { illuminations } = await json(await get("/api/v1/illuminations"));
+  assert.equal(illuminations.length, 1);
+  const [baseline] = illuminations;
+  assert.equal(baseline.in_use, true);
+  assert.equal(baseline.learned_how, "labelled");
+  assert.equal(baseline.histograms, 30);
+  assert.ok(baseline.upper_bound > baseline.average_distances.mean);
+  const labels = baseline.colors.map((c) => c.label);
+  for (const color of ["green", "white", "pink", "yellow", "blue"]) assert.ok(labels.includes(color), `${color} in ${labels}`);
+  const one = await json(await get(`/api/v1/illuminations/${baseline.id}`));
+  assert.equal(one.name, baseline.name);
+});
+
+test("unknown ids and routes answer 404 with the error shape", async () => {
+  for (const path of ["/api/v1/illuminations/999", "/api/v1/illuminations/abc", "/api/v1/jobs/77", "/api/v1/nothing"]) {
+    const response = await get(path);
+    assert.equal(response.status, 404, path);
+    const body = await json(response);
+    assert.equal(typeof body.error.code, "string");
+    assert.equal(typeof body.error.message, "string");
+  }
+});
+
+test("the color map slice is a PNG of 2^bits square; bad axis or index is 400", async () => {
+  const response = await get("/api/v1/colormap/slice?axis=y&index=64");
+  assert.equal(response.status, 200);
+  assert.equal(response.headers.get("content-type"), "image/png");
+  const bytes = new Uint8Array(await response.arrayBuffer());
+  assert.deepEqual([...bytes.slice(1, 4)], [0x50, 0x4e, 0x47]);
+  const width = new DataView(bytes.buffer).getUint32(16), height = new DataView(bytes.buffer).getUint32(20);
+  assert.equal(width, 128);
+  assert.equal(height, 128);
+  assert.equal((await get("/api/v1/colormap/slice?axis=q&index=1")).status, 400);
+  assert.equal((await get("/api/v1/colormap/slice?axis=cb&index=128")).status, 400);
+  assert.equal((await get("/api/v1/colormap/slice?axis=cr&index=-1")).status, 400);
+});
+
+test("events since a sequence return only newer ones", async () => {
+  const all = await json(await get("/api/v1/events?since=0"));
+  assert.ok(all.events.some((e) => /started with baseline map from simulator labels/.test(e.message)));
+  const newer = await json(await get(`/api/v1/events?since=${all.last_sequence}`));
+  assert.ok(newer.events.every((e) => e.sequence > all.last_sequence));
+  assert.equal((await get("/api/v1/events?since=-3")).status, 400);
+});
+
+test("a lighting step reaches the simulator and is logged", async () => {
+  const response = await post("/api/v1/lighting", { lux: 600, cct: 3000, mode: "step" });
+  assert.equal(response.status, 202);
+  await eventually(async () => (await json(await get("/api/v1/status"))).lighting.lux === 600, { what: "600 lux" });
+  const { events } = await json(await get("/api/v1/events?since=0"));
+  assert.ok(events.some((e) => /lighting → 600 lux, 3000 K/.test(e.message)));
+});
+
+test("learn returns 202 with a job whose progress rises to a stored illumination in use", async () => {
+  const response = await post("/api/v1/learn", { name: "test relearn" });
+  assert.equal(response.status, 202);
+  const { job } = await json(response);
+  assert.match(job.description, /simulator-labelled frames/);
+  assert.equal((await post("/api/v1/learn", { name: "second" })).status, 409, "one job at a time");
+  let last = 0;
+  const done = await eventually(async () => {
+    const status = await json(await get(`/api/v1/jobs/${job.id}`));
+    assert.ok(status.progress >= last, "progress never falls");
+    last = status.progress;
+    return status.state === "succeeded" || status.state === "failed" ? status : null;
+  }, { timeoutMs: 60000, what: "the learn job" });
+  assert.equal(done.state, "succeeded", done.result);
+  assert.equal(done.progress, 1);
+  const learned = await eventually(async () => {
+    const { illuminations } = await json(await get("/api/v1/illuminations"));
+    return illuminations.find((i) => i.name === "test relearn" && i.in_use);
+  }, { what: "the relearned illumination in use" });
+  assert.equal(learned.histograms, 30);
+  const { jobs } = await json(await get("/api/v1/jobs"));
+  assert.equal(jobs[0].id, job.id);
+});
+
+test("export, import under a new name, delete; the one in use cannot be deleted", async () => {
+  const { illuminations } = await json(await get("/api/v1/illuminations"));
+  const inUse = illuminations.find((i) => i.in_use);
+  const other = illuminations.find((i) => !i.in_use);
+  const exported = await (await get(`/api/v1/illuminations/${other.id}/export`)).text();
+  const document = JSON.parse(exported);
+  assert.equal(document.format, "autocolor-illuminations");
+  const duplicate = await fetch(daemon.base + "/api/v1/illuminations/import", { method: "POST", body: exported });
+  assert.ok(duplicate.status === 400 || duplicate.status === 409, `duplicate name refused, got ${duplicate.status}`);
+  document.illuminations[0].name = "imported copy";
+  const imported = await fetch(daemon.base + "/api/v1/illuminations/import", { method: "POST", body: JSON.stringify(document) });
+  assert.equal(imported.status, 201, await imported.clone().text());
+  const [copy] = (await json(imported)).imported;
+  assert.equal(copy.name, "imported copy");
+  assert.equal(copy.learned_how, "imported");
+  assert.equal((await fetch(`${daemon.base}/api/v1/illuminations/${inUse.id}`, { method: "DELETE" })).status, 409);
+  assert.equal((await fetch(`${daemon.base}/api/v1/illuminations/${copy.id}`, { method: "DELETE" })).status, 204);
+  assert.equal((await get(`/api/v1/illuminations/${copy.id}`)).status, 404);
+});
+
+test("metrics are Prometheus text with the loop, stages, decisions and clients", async () => {
+  const response = await get("/metrics");
+  assert.equal(response.status, 200);
+  const text = await response.text();
+  for (const name of ["autocolor_loop_frames_total", "autocolor_loop_rate_hz", 'autocolor_stage_seconds_sum{stage="segmentation"}',
+                      'autocolor_illumination_decisions_total{decision="stay"}', "autocolor_stream_clients"]) {
+    assert.ok(text.includes(name), name);
+  }
+  const frames = Number(text.match(/^autocolor_loop_frames_total (\d+)/m)[1]);
+  assert.ok(frames > 0);
+});
+
+test("the dashboard and uPlot are served", async () => {
+  const index = await get("/");
+  assert.equal(index.status, 200);
+  assert.match(await index.text(), /autocolor/);
+  const uplot = await get("/vendor/uplot/uPlot.esm.js");
+  assert.equal(uplot.status, 200);
+});
