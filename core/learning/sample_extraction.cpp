@@ -1,0 +1,288 @@
+#include "core/learning/sample_extraction.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/learning/internal/anchor.hpp"
+#include "core/learning/internal/known_colors.hpp"
+#include "core/learning/internal/sample_spread.hpp"
+
+namespace autocolor::learning {
+
+std::string_view name_of(Rejection rejection) {
+  switch (rejection) {
+    case Rejection::None: return "none";
+    case Rejection::NotInView: return "not_in_view";
+    case Rejection::TooFewPixels: return "too_few_pixels";
+    case Rejection::Occluded: return "occluded";
+    case Rejection::TooSpread: return "too_spread";
+  }
+  return "unknown";
+}
+
+std::string ExtractionOptions::validation_error() const {
+  if (margin_px < 0 || anchored_margin_px < 0 || max_margin_px < margin_px) return "margins must satisfy 0 <= margin_px <= max_margin_px, anchored_margin_px >= 0";
+  if (!(uncertainty_sigmas >= 0)) return "uncertainty_sigmas must be >= 0";
+  if (anchor_search_px < 0 || min_anchor_pixels < 1) return "anchor_search_px must be >= 0 and min_anchor_pixels >= 1";
+  if (!(min_anchor_scale > 0 && min_anchor_scale <= 1 && max_anchor_scale >= 1)) return "anchor scales must satisfy 0 < min <= 1 <= max";
+  if (min_pixels < 2) return "min_pixels must be >= 2 (a model needs two samples)";
+  if (!(max_occluded_share >= 0 && max_occluded_share <= 1)) return "max_occluded_share must be in [0, 1]";
+  if (!(max_chroma_sd > 0 && outlier_sds > 0)) return "max_chroma_sd and outlier_sds must be > 0";
+  if (!(max_outlier_share >= 0 && max_outlier_share < 1)) return "max_outlier_share must be in [0, 1)";
+  return {};
+}
+
+namespace {
+
+struct Context {
+  const world::FieldStructure& field;
+  const world::CameraIntrinsics& intrinsics;
+  const BelievedView& view;
+  const world::CameraPose camera;
+  const StructureView predicted;
+  const color::YccImage& frame;
+  const color::LabelImage classified;  // the frame under the known colors' map; empty without one
+  const internal::KnownColorLabels known;
+  const FieldColor color;
+  const ExtractionOptions& options;
+};
+
+std::string describe(const world::FieldStructure& field, const Surface& surface) {
+  switch (surface.kind) {
+    case SurfaceKind::Carpet: return "carpet";
+    case SurfaceKind::Line: return "lines";
+    case SurfaceKind::ObjectPart: {
+      const world::FieldObject& object = field.objects.at(static_cast<std::size_t>(surface.object));
+      const auto color = surface_color(field, surface);
+      return object.id + " " + std::string(color ? color::name_of(*color) : "uncolored") + " part";
+    }
+    case SurfaceKind::Nothing: break;
+  }
+  return "nothing";
+}
+
+std::vector<Surface> surfaces_of_color(const world::FieldStructure& field, FieldColor color) {
+  if (color == FieldColor::Green) return {Surface::carpet()};
+  if (color == FieldColor::White) return {Surface::line()};
+  std::vector<Surface> surfaces;
+  for (std::size_t i = 0; i < field.objects.size(); ++i)
+    for (std::size_t band = 0; band < field.objects[i].bands.size(); ++band)
+      if (field.objects[i].bands[band].color == color)
+        surfaces.push_back(Surface::part(static_cast<int>(i), static_cast<int>(band)));
+  return surfaces;
+}
+
+// The field points where pose error moves the region most: its pixels of least and greatest column and row
+// (scale errors move edges most) and its pixel of median depth.
+std::vector<Eigen::Vector3d> probe_points(const Context& context, const cv::Mat1b& region) {
+  std::vector<std::pair<float, cv::Point>> depths;
+  cv::Point left(region.cols, 0), right(-1, 0), top(0, region.rows), bottom(0, -1);
+  for (int v = 0; v < region.rows; ++v)
+    for (int u = 0; u < region.cols; ++u) {
+      if (!region(v, u)) continue;
+      depths.push_back({context.predicted.depth_mm(v, u), {u, v}});
+      if (u < left.x) left = {u, v};
+      if (u > right.x) right = {u, v};
+      if (v < top.y) top = {u, v};
+      if (v > bottom.y) bottom = {u, v};
+    }
+  assert(!depths.empty());
+  const auto middle = depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2);
+  std::nth_element(depths.begin(), middle, depths.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Eigen::Vector3d> points;
+  for (const cv::Point& pixel : {middle->second, left, right, top, bottom})
+    points.push_back(context.camera.position + context.predicted.depth_mm(pixel.y, pixel.x) *
+                                                   world::pixel_ray(context.intrinsics, context.camera, pixel.x + 0.5, pixel.y + 0.5));
+  return points;
+}
+
+// How far (pixels, per image axis) the points move at most when the body is off by one sigma of the
+// uncertainty: every direction of position error (8) with heading off by -sigma, 0, +sigma.
+cv::Point2d pixel_shift(const Context& context, const std::vector<Eigen::Vector3d>& points) {
+  const PoseUncertainty& sigma = context.view.uncertainty;
+  cv::Point2d shift(0, 0);
+  if (sigma.position_mm == 0 && sigma.heading_rad == 0) return shift;
+  for (int direction = 0; direction < 8; ++direction) {
+    const double angle = direction * std::numbers::pi / 4;
+    for (double heading : {-sigma.heading_rad, 0.0, sigma.heading_rad}) {
+      const world::Pose2D body{context.view.body.x + sigma.position_mm * std::cos(angle),
+                               context.view.body.y + sigma.position_mm * std::sin(angle),
+                               context.view.body.theta + heading};
+      const world::CameraPose moved_camera = world::camera_pose(body, context.view.head, {}, context.view.geometry);
+      for (const Eigen::Vector3d& point : points) {
+        const auto seen = world::project(context.intrinsics, context.camera, point);
+        const auto moved = world::project(context.intrinsics, moved_camera, point);
+        if (!seen || !moved) continue;
+        shift.x = std::max(shift.x, std::abs(moved->x() - seen->x()));
+        shift.y = std::max(shift.y, std::abs(moved->y() - seen->y()));
+      }
+    }
+  }
+  return shift;
+}
+
+// Registers the predicted region by the first band of the same object whose color is known and which the
+// current map finds beside it.
+std::optional<internal::Registration> anchor_region(const Context& context, const Surface& surface) {
+  if (surface.kind != SurfaceKind::ObjectPart || context.classified.empty()) return std::nullopt;
+  const world::FieldObject& object = context.field.objects.at(static_cast<std::size_t>(surface.object));
+  const internal::AnchorOptions anchor_options{context.options.anchor_search_px, context.options.min_anchor_pixels,
+                                               context.options.min_anchor_scale, context.options.max_anchor_scale};
+  for (std::size_t band = 0; band < object.bands.size(); ++band) {
+    const FieldColor anchor_color = object.bands[band].color;
+    const auto label = context.known[color::label_of(anchor_color)];
+    if (static_cast<int>(band) == surface.band || anchor_color == context.color || !label) continue;
+    const cv::Mat1b predicted = context.predicted.mask_of(Surface::part(surface.object, static_cast<int>(band)));
+    cv::Mat1b observed;
+    cv::compare(context.classified, *label, observed, cv::CMP_EQ);
+    if (auto registration = internal::register_by_anchor(predicted, observed, anchor_options)) return registration;
+  }
+  return std::nullopt;
+}
+
+ExtractionResult sample_surface(const Context& context, const Surface& surface) {
+  const ExtractionOptions& options = context.options;
+  ExtractionResult result;
+  result.surface = surface;
+  const std::string name = describe(context.field, surface);
+  cv::Mat1b region = context.predicted.mask_of(surface);
+  result.predicted_pixels = static_cast<std::size_t>(cv::countNonZero(region));
+  result.silhouette_pixels = result.predicted_pixels;
+  if (surface.kind == SurfaceKind::ObjectPart) {
+    const StructureView alone = render_object(context.field, surface.object, context.intrinsics, context.camera);
+    result.silhouette_pixels = static_cast<std::size_t>(cv::countNonZero(alone.mask_of(surface)));
+  }
+  if (result.silhouette_pixels == 0) {
+    result.message = name + " is not in view";
+    return result;
+  }
+  result.occluded_share = 1.0 - static_cast<double>(result.predicted_pixels) / static_cast<double>(result.silhouette_pixels);
+  if (result.occluded_share > options.max_occluded_share) {
+    result.rejection = Rejection::Occluded;
+    std::ostringstream message;
+    message << name << ": " << std::lround(100 * result.occluded_share) << "% hidden behind other objects (at most "
+            << std::lround(100 * options.max_occluded_share) << "%)";
+    result.message = message.str();
+    result.mask = region;
+    return result;
+  }
+
+  int margin_x = options.anchored_margin_px, margin_y = options.anchored_margin_px;
+  if (const auto registration = anchor_region(context, surface)) {
+    const cv::Rect box = cv::boundingRect(region);
+    result.anchored = true;
+    result.anchor_shift = registration->shift({box.x + 0.5 * box.width, box.y + 0.5 * box.height});
+    region = internal::apply_registration(region, *registration);
+  } else {
+    const cv::Point2d shift = pixel_shift(context, probe_points(context, region));
+    auto margin = [&options](double pixels) {
+      return options.margin_px + static_cast<int>(std::ceil(options.uncertainty_sigmas * pixels - 1e-9));
+    };
+    margin_x = margin(shift.x);
+    margin_y = margin(shift.y);
+    if (std::max(margin_x, margin_y) > options.max_margin_px) {
+      result.rejection = Rejection::TooFewPixels;
+      std::ostringstream message;
+      message << name << ": the pose is too uncertain, its error would need a " << margin_x << "x" << margin_y
+              << " px margin (at most " << options.max_margin_px << ")";
+      result.message = message.str();
+      result.margin_x_px = margin_x;
+      result.margin_y_px = margin_y;
+      return result;
+    }
+  }
+  result.margin_x_px = margin_x;
+  result.margin_y_px = margin_y;
+  if (margin_x > 0 || margin_y > 0)
+    cv::erode(region, region, cv::getStructuringElement(cv::MORPH_RECT, {2 * margin_x + 1, 2 * margin_y + 1}));
+
+  // Pixels the current map already gives another known color are not samples of this one.
+  if (!context.classified.empty()) {
+    cv::Mat1b allowed_label(1, 256, static_cast<std::uint8_t>(255));
+    for (std::size_t c = 0; c < color::kFieldColorCount; ++c)
+      if (context.known[c] && c != color::label_of(context.color)) allowed_label(0, *context.known[c]) = 0;
+    cv::Mat1b allowed;
+    cv::LUT(context.classified, allowed_label, allowed);
+    cv::bitwise_and(region, allowed, region);
+  }
+  result.mask = region;
+
+  std::vector<cv::Vec3b> samples;
+  for (int v = 0; v < region.rows; ++v)
+    for (int u = 0; u < region.cols; ++u)
+      if (region(v, u)) samples.push_back(context.frame(v, u));
+  std::ostringstream message;
+  message << name << (result.anchored ? " (anchored)" : "") << ": " << samples.size() << " of "
+          << result.predicted_pixels << " predicted pixels after a " << margin_x << "x" << margin_y << " px margin";
+  if (samples.size() < options.min_pixels) {
+    result.rejection = Rejection::TooFewPixels;
+    message << ", fewer than " << options.min_pixels;
+    result.message = message.str();
+    return result;
+  }
+
+  internal::RobustSpread spread = internal::robust_spread(samples, options.outlier_sds);
+  const double chroma_sd = std::max(spread.sd[1], spread.sd[2]);
+  if (chroma_sd > options.max_chroma_sd || spread.outlier_share > options.max_outlier_share) {
+    result.rejection = Rejection::TooSpread;
+    message << "; too spread for one surface: chroma sd " << chroma_sd << " (at most " << options.max_chroma_sd
+            << "), outliers " << 100 * spread.outlier_share << "% (at most " << 100 * options.max_outlier_share << "%)";
+    result.message = message.str();
+    return result;
+  }
+  result.rejection = Rejection::None;
+  message << "; kept " << spread.inliers.size() << " (chroma sd " << chroma_sd << ")";
+  result.message = message.str();
+  result.samples = std::move(spread.inliers);
+  return result;
+}
+
+}  // namespace
+
+ExtractionResult extract_color_samples(const world::FieldStructure& field, const world::CameraIntrinsics& intrinsics,
+                                       const BelievedView& view, const color::YccImage& frame, FieldColor color,
+                                       const color::ColorMap* known, const ExtractionOptions& options) {
+  assert(options.validation_error().empty());
+  if (frame.rows != intrinsics.height || frame.cols != intrinsics.width)
+    throw std::invalid_argument("extract_color_samples: frame is " + std::to_string(frame.cols) + "x" +
+                                std::to_string(frame.rows) + ", the camera " + std::to_string(intrinsics.width) +
+                                "x" + std::to_string(intrinsics.height));
+  const world::CameraPose camera = world::camera_pose(view.body, view.head, {}, view.geometry);
+  const Context context{field,
+                        intrinsics,
+                        view,
+                        camera,
+                        render_structure(field, intrinsics, camera),
+                        frame,
+                        known ? known->apply(frame) : color::LabelImage(),
+                        internal::known_color_labels(known),
+                        color,
+                        options};
+
+  std::optional<ExtractionResult> best_taken, best_rejected;
+  for (const Surface& surface : surfaces_of_color(field, color)) {
+    ExtractionResult result = sample_surface(context, surface);
+    if (result.ok()) {
+      if (!best_taken || result.samples.size() > best_taken->samples.size()) best_taken = std::move(result);
+    } else if (!best_rejected || result.silhouette_pixels > best_rejected->silhouette_pixels) {
+      best_rejected = std::move(result);
+    }
+  }
+  if (best_taken) return std::move(*best_taken);
+  if (best_rejected) return std::move(*best_rejected);
+  ExtractionResult nothing;
+  nothing.message = std::string("the structure has no surface of color ") + std::string(color::name_of(color));
+  return nothing;
+}
+
+}  // namespace autocolor::learning

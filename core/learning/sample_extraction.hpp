@@ -1,0 +1,87 @@
+#pragma once
+// Learning a color at a pose, the sampling half: the pixels the structure says show the target color, from the
+// believed pose, shrunk by a margin for pose error, corrected by an already-known band of the same object when
+// there is one, cleared of pixels already classified as another known color; or why there are none to take.
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "core/color/color_map.hpp"
+#include "core/learning/structure_view.hpp"
+#include "core/world/camera.hpp"
+#include "core/world/field.hpp"
+#include "core/world/pose.hpp"
+
+namespace autocolor::learning {
+
+// Why an attempt gave no samples.
+enum class Rejection {
+  None,          // samples taken
+  NotInView,     // no surface of the color in the image from the believed pose
+  TooFewPixels,  // the region left after the margin and the known colors is too small (far away, pose too unsure)
+  Occluded,      // another known object stands in front of too much of it
+  TooSpread,     // the pixels are too spread for one surface (an unknown occluder or mis-registration)
+};
+std::string_view name_of(Rejection rejection);
+
+// How far the believed pose may be off (one standard deviation per axis).
+struct PoseUncertainty {
+  double position_mm = 0;
+  double heading_rad = 0;
+};
+
+// Where the robot believes its camera is when a frame is taken.
+struct BelievedView {
+  world::Pose2D body;
+  world::HeadAngles head;  // as the joints report them for the frame
+  PoseUncertainty uncertainty;
+  world::HeadGeometry geometry;
+};
+
+struct ExtractionOptions {
+  int margin_px = 1;               // erosion at an exact pose: edge pixels mix two surfaces
+  double uncertainty_sigmas = 1;   // the margin also covers this many sigmas of the pixel shift from pose error
+  int max_margin_px = 48;          // a pose needing more is too uncertain: TooFewPixels
+  int anchored_margin_px = 2;      // erosion after a known band of the same object fixed the registration
+  int anchor_search_px = 40;       // how far from its prediction a known band's blob may be found
+  int min_anchor_pixels = 12;      // a known band smaller than this in the image anchors nothing
+  double min_anchor_scale = 0.6, max_anchor_scale = 1.6;  // observed / predicted size of the anchor blob
+  std::size_t min_pixels = 30;     // fewer samples than this: TooFewPixels
+  double max_occluded_share = 0.35;  // of an object part's own silhouette hidden by others: Occluded
+  double max_chroma_sd = 12;       // robust (MAD) standard deviation of Cb or Cr, levels: TooSpread above
+  double outlier_sds = 4;          // samples this many robust sds from the median are dropped as outliers
+  double max_outlier_share = 0.25;  // more outliers than this share: TooSpread
+
+  // Empty when valid, else what is wrong.
+  std::string validation_error() const;
+};
+
+struct ExtractionResult {
+  Rejection rejection = Rejection::NotInView;
+  std::string message;                  // what was seen, for people: why rejected, or what was taken
+  std::vector<cv::Vec3b> samples;       // YCbCr pixels taken (outliers removed)
+  cv::Mat1b mask;                       // where they were taken (255), image-sized; empty when not in view
+  Surface surface;                      // the surface sampled (or the one that was rejected)
+  bool anchored = false;                // a known band of the same object registered the region
+  cv::Point2d anchor_shift{0, 0};       // pixels the anchor moved the predicted region by
+  int margin_x_px = 0, margin_y_px = 0;  // the erosion used
+  double occluded_share = 0;            // of the part's silhouette hidden by other objects
+  std::size_t predicted_pixels = 0;     // visible predicted region before the margin
+  std::size_t silhouette_pixels = 0;    // the part's own silhouette in the image, occluders ignored
+
+  bool ok() const { return rejection == Rejection::None; }
+};
+
+// Tries every surface of `color` in the structure (the carpet for green, the lines for white, each object band
+// of that color otherwise) and returns the one giving the most samples, or, when none gives any, the rejection
+// of the one with the largest silhouette in view. `known` is the map of the colors learned so far (nullptr for none); its labels
+// are matched to field colors by name, and only labels with a model count as known.
+ExtractionResult extract_color_samples(const world::FieldStructure& field, const world::CameraIntrinsics& intrinsics,
+                                       const BelievedView& view, const color::YccImage& frame, FieldColor color,
+                                       const color::ColorMap* known, const ExtractionOptions& options = {});
+
+}  // namespace autocolor::learning

@@ -1,0 +1,170 @@
+#include "core/learning/sample_extraction.hpp"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "tests/learning/synthetic_frames.hpp"
+
+namespace autocolor::learning {
+namespace {
+
+using test::purity;
+const world::CameraIntrinsics kErs7;
+
+// The robot looking at a beacon (yellow band under pink) from about 0.8 m, and the frame its camera takes.
+struct Shot {
+  world::FieldStructure field = autocolor::test::legged_league_field();
+  world::Pose2D body;
+  world::HeadAngles head;
+  color::LabelImage truth;
+  color::YccImage frame;
+
+  Shot(const world::Pose2D& true_body, const world::HeadAngles& true_head, std::uint64_t seed,
+       world::FieldStructure scene = autocolor::test::legged_league_field())
+      : field(std::move(scene)), body(true_body), head(true_head) {
+    std::mt19937_64 rng(seed);
+    truth = autocolor::test::render_label_scene(field, kErs7, world::camera_pose(body, head)).labels;
+    frame = test::paint_labels(truth, rng);
+  }
+  BelievedView believed(const world::Pose2D& error = {}, const PoseUncertainty& uncertainty = {}) const {
+    return {{body.x + error.x, body.y + error.y, body.theta + error.theta}, head, uncertainty, {}};
+  }
+};
+
+world::Pose2D facing(double x, double y, double target_x, double target_y) {
+  return {x, y, std::atan2(target_y - y, target_x - x)};
+}
+const world::Pose2D kNearBeacon = facing(900, 1300, 1350, 1950);  // beacon-pink-over-yellow at 0.8 m
+
+TEST(ExtractSamples, AtTheTruePoseEveryColorIsAtLeast99PercentPure) {
+  struct Case {
+    FieldColor color;
+    world::Pose2D body;
+    world::HeadAngles head;
+  };
+  const Case cases[] = {
+      {FieldColor::Pink, kNearBeacon, {}},
+      {FieldColor::Yellow, kNearBeacon, {}},
+      {FieldColor::Blue, facing(-1600, 0, -2850, 0), {}},
+      {FieldColor::Orange, facing(0, -300, 500, -300), {0, -0.4}},
+      {FieldColor::Green, {-900, 0, 0}, {0, -0.4}},
+      {FieldColor::White, {-900, 0, 0}, {0, -0.4}},
+  };
+  for (const Case& c : cases) {
+    const Shot shot(c.body, c.head, 1);
+    const ExtractionResult result = extract_color_samples(shot.field, kErs7, shot.believed(), shot.frame, c.color, nullptr);
+    ASSERT_TRUE(result.ok()) << color::name_of(c.color) << ": " << result.message;
+    EXPECT_GE(result.samples.size(), 50u) << result.message;
+    EXPECT_GE(purity(result.mask, shot.truth, c.color), 0.99) << result.message;
+  }
+}
+
+// Pose errors of 100 mm along each axis combined with ±5° of heading.
+std::vector<world::Pose2D> pose_errors() {
+  std::vector<world::Pose2D> errors;
+  for (double dx : {-100.0, 0.0, 100.0})
+    for (double dy : {-100.0, 0.0, 100.0})
+      for (double dtheta : {-5.0, 5.0})
+        if (dx == 0 || dy == 0) errors.push_back({dx, dy, world::deg_to_rad(dtheta)});
+  return errors;
+}
+const PoseUncertainty kUncertain{100, world::deg_to_rad(5)};
+
+TEST(ExtractSamples, WithPoseErrorAKnownBandAnchorsThePinkBand) {
+  // 100 mm / 5° shifts the beacon by ~17 px, more than half its width: only the anchor keeps pink clean.
+  const color::ColorMap knows_yellow = test::map_knowing({FieldColor::Yellow});
+  const Shot shot(kNearBeacon, {}, 2);
+  for (const world::Pose2D& error : pose_errors()) {
+    const ExtractionResult result =
+        extract_color_samples(shot.field, kErs7, shot.believed(error, kUncertain), shot.frame, FieldColor::Pink, &knows_yellow);
+    ASSERT_TRUE(result.ok()) << result.message;
+    EXPECT_TRUE(result.anchored);
+    EXPECT_GE(result.samples.size(), 150u) << result.message;
+    EXPECT_GE(purity(result.mask, shot.truth, FieldColor::Pink), 0.99) << result.message;
+  }
+}
+
+TEST(ExtractSamples, WithPoseErrorAndNoAnchorTheMarginGrowsAndNothingImpureIsTaken) {
+  // Unanchored, the margin covers one sigma of the pixel shift: the beacon's band is then too small and is
+  // rejected rather than sampled impurely; the goal, wider than the shift, still gives pure samples.
+  const Shot beacon(kNearBeacon, {}, 3);
+  const Shot goal(facing(-1300, 300, -2850, 0), {}, 4);
+  for (const world::Pose2D& error : pose_errors()) {
+    const ExtractionResult band =
+        extract_color_samples(beacon.field, kErs7, beacon.believed(error, kUncertain), beacon.frame, FieldColor::Pink, nullptr);
+    EXPECT_EQ(band.rejection, Rejection::TooFewPixels) << band.message;
+    EXPECT_GE(band.margin_x_px, 15);
+    const ExtractionResult blue =
+        extract_color_samples(goal.field, kErs7, goal.believed(error, kUncertain), goal.frame, FieldColor::Blue, nullptr);
+    ASSERT_TRUE(blue.ok()) << blue.message;
+    EXPECT_GE(purity(blue.mask, goal.truth, FieldColor::Blue), 0.99) << blue.message;
+  }
+}
+
+TEST(ExtractSamples, PixelsOfAKnownColorAreNeverSamples) {
+  // Without anchoring (disabled) and a pose error that slides the pink prediction onto the yellow band,
+  // the known yellow pixels are left out.
+  const Shot shot(kNearBeacon, {}, 5);
+  const color::ColorMap knows_yellow = test::map_knowing({FieldColor::Yellow});
+  ExtractionOptions no_anchor;
+  no_anchor.min_anchor_pixels = 1'000'000;
+  no_anchor.max_outlier_share = 0.99;
+  no_anchor.max_chroma_sd = 1000;
+  const world::Pose2D farther{-90, -130, 0};  // believed farther: the predicted pink band slides down
+  const BelievedView believed = shot.believed(farther);
+  const ExtractionResult blind = extract_color_samples(shot.field, kErs7, believed, shot.frame, FieldColor::Pink, nullptr, no_anchor);
+  const ExtractionResult helped =
+      extract_color_samples(shot.field, kErs7, believed, shot.frame, FieldColor::Pink, &knows_yellow, no_anchor);
+  ASSERT_TRUE(blind.ok() && helped.ok()) << blind.message << " / " << helped.message;
+  // The case does slide onto yellow; the map leaves unknown the 0.5% of yellow pixels beyond its likely mass.
+  const double blind_yellow = purity(blind.mask, shot.truth, FieldColor::Yellow);
+  EXPECT_GT(blind_yellow, 0.05);
+  EXPECT_LT(purity(helped.mask, shot.truth, FieldColor::Yellow), 0.01 * blind_yellow + 0.005);
+}
+
+TEST(ExtractSamples, RejectsAFarAwayObjectAsTooFewPixels) {
+  const Shot shot(facing(-2400, -1600, 1350, 1950), {}, 6);  // 5.2 m from the beacon: bands of ~4 px
+  const ExtractionResult result = extract_color_samples(shot.field, kErs7, shot.believed(), shot.frame, FieldColor::Pink, nullptr);
+  EXPECT_EQ(result.rejection, Rejection::TooFewPixels) << result.message;
+  EXPECT_GT(result.predicted_pixels, 0u);
+}
+
+TEST(ExtractSamples, RejectsABeaconBehindAnotherObjectAsOccluded) {
+  world::FieldStructure field = autocolor::test::legged_league_field();
+  world::FieldObject robot;  // another robot standing half a metre in front of the beacon
+  robot.id = "robot";
+  robot.kind = world::ObjectKind::Robot;
+  robot.position = {1150, 1660};
+  robot.width_mm = 90, robot.depth_mm = 200, robot.height_mm = 450;
+  robot.facing_rad = kNearBeacon.theta;
+  robot.is_landmark = false;
+  field.objects.push_back(robot);
+  const Shot shot(kNearBeacon, {}, 7, field);
+  const ExtractionResult result = extract_color_samples(shot.field, kErs7, shot.believed(), shot.frame, FieldColor::Pink, nullptr);
+  EXPECT_EQ(result.rejection, Rejection::Occluded) << result.message;
+  EXPECT_GT(result.occluded_share, 0.35);
+}
+
+TEST(ExtractSamples, RejectsAnUnknownOccluderAsTooSpread) {
+  Shot shot(kNearBeacon, {}, 8);
+  // Something the structure does not know covers the left half of the pink band.
+  const ExtractionResult clean = extract_color_samples(shot.field, kErs7, shot.believed(), shot.frame, FieldColor::Pink, nullptr);
+  ASSERT_TRUE(clean.ok()) << clean.message;
+  const cv::Rect box = cv::boundingRect(clean.mask);
+  shot.frame(cv::Rect(box.x, box.y, box.width * 4 / 10, box.height)).setTo(cv::Vec3b(60, 140, 120));
+  const ExtractionResult result = extract_color_samples(shot.field, kErs7, shot.believed(), shot.frame, FieldColor::Pink, nullptr);
+  EXPECT_EQ(result.rejection, Rejection::TooSpread) << result.message;
+}
+
+TEST(ExtractSamples, NothingOfTheColorInViewIsNotInView) {
+  const Shot shot({0, 0, 0}, {}, 9);  // the beacons stand 55° or more to the side
+  const ExtractionResult result = extract_color_samples(shot.field, kErs7, shot.believed(), shot.frame, FieldColor::Pink, nullptr);
+  EXPECT_EQ(result.rejection, Rejection::NotInView) << result.message;
+  EXPECT_EQ(name_of(result.rejection), "not_in_view");
+}
+
+}  // namespace
+}  // namespace autocolor::learning

@@ -1,0 +1,91 @@
+#include "core/learning/structure_view.hpp"
+
+#include <random>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "tests/support/label_scene.hpp"
+
+namespace autocolor::learning {
+namespace {
+
+const world::CameraIntrinsics kErs7;
+
+TEST(SurfaceCode, RoundTripsEverySurface) {
+  for (const Surface surface : {Surface{}, Surface::carpet(), Surface::line(), Surface::part(0, Surface::kBelowBands),
+                                Surface::part(0, 0), Surface::part(7, 1), Surface::part(300, kMaxBandsPerObject - 1)})
+    EXPECT_EQ(surface_of_code(surface_code(surface)), surface);
+}
+
+TEST(StructureView, AgreesWithIndependentRayCasterOverRandomPoses) {
+  // tests/support's ray caster was written separately for the vision tests; both model the same solids
+  // (banded cylinders, boxes, sphere, carpet with lines) but this one also has cylinder caps, which a camera
+  // below the beacons' tops never sees. Pixel centres on a silhouette edge can differ by rounding only.
+  const world::FieldStructure field = autocolor::test::legged_league_field();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> x(-2500, 2500), y(-1700, 1700), angle(-3.1, 3.1), tilt(-0.6, 0.1);
+  long agree = 0, total = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const world::CameraPose camera = world::camera_pose({x(rng), y(rng), angle(rng)}, {0.8 * angle(rng) / 3.1, tilt(rng)});
+    const StructureView view = render_structure(field, kErs7, camera);
+    const autocolor::test::LabelScene truth = autocolor::test::render_label_scene(field, kErs7, camera);
+    for (int v = 0; v < kErs7.height; ++v)
+      for (int u = 0; u < kErs7.width; ++u) {
+        ++total;
+        const Surface surface = surface_of_code(view.surface(v, u));
+        const bool same_object = surface.kind == SurfaceKind::ObjectPart ? surface.object == truth.object_index(v, u)
+                                                                         : truth.object_index(v, u) == -1;
+        agree += view.labels(v, u) == truth.labels(v, u) && same_object;
+      }
+  }
+  EXPECT_GE(static_cast<double>(agree) / total, 0.9999);
+}
+
+TEST(StructureView, BeaconBandsStackAndDepthIsTheClosedFormDistance) {
+  world::FieldStructure field;
+  world::FieldObject beacon;
+  beacon.id = "b";
+  beacon.position = {1000, 0};
+  beacon.radius_mm = 50;
+  beacon.bands = {{FieldColor::Yellow, 200, 300}, {FieldColor::Pink, 300, 400}};
+  field.objects.push_back(beacon);
+  // Camera level at 260 mm + head geometry, looking along +x at the beacon.
+  const world::CameraPose camera = world::camera_pose({}, {});
+  const StructureView view = render_structure(field, kErs7, camera);
+  const int u = kErs7.width / 2;
+  // The centre column: a pixel at height z on the beacon's front is at v = cy - fy (z - zc) / d.
+  const double d = 1000 - 50 - camera.position.x(), zc = camera.position.z();
+  auto row_at = [&](double z) { return static_cast<int>(kErs7.cy() - kErs7.fy() * (z - zc) / d); };
+  EXPECT_EQ(surface_of_code(view.surface(row_at(350), u)), Surface::part(0, 1));
+  EXPECT_EQ(surface_of_code(view.surface(row_at(250), u)), Surface::part(0, 0));
+  EXPECT_EQ(surface_of_code(view.surface(row_at(100), u)), Surface::part(0, Surface::kBelowBands));
+  EXPECT_EQ(view.labels(row_at(100), u), color::label_of(FieldColor::White));  // the pole
+  EXPECT_EQ(surface_of_code(view.surface(row_at(450), u)).kind, SurfaceKind::Nothing);
+  const int v = row_at(250);
+  const double ray_length = std::hypot(d, (kErs7.cy() - (v + 0.5)) / kErs7.fy() * d);
+  EXPECT_NEAR(view.depth_mm(v, u), ray_length, 1.0);
+  // Below the beacon's foot the camera sees the carpet.
+  EXPECT_EQ(surface_of_code(view.surface(kErs7.height - 1, u)).kind, SurfaceKind::Carpet);
+}
+
+TEST(StructureView, RenderObjectIgnoresOccluders) {
+  world::FieldStructure field = autocolor::test::legged_league_field();
+  // A goal-sized box straight between the camera and the yellow goal.
+  world::FieldObject wall;
+  wall.id = "wall";
+  wall.kind = world::ObjectKind::Robot;
+  wall.position = {1500, 0};
+  wall.width_mm = 400, wall.depth_mm = 100, wall.height_mm = 400;
+  field.objects.push_back(wall);
+  const world::CameraPose camera = world::camera_pose({0, 0, 0}, {});
+  const int goal = 4;
+  ASSERT_EQ(field.objects[goal].id, "goal-yellow");
+  const int visible = cv::countNonZero(render_structure(field, kErs7, camera).mask_of(Surface::part(goal, 0)));
+  const int alone = cv::countNonZero(render_object(field, goal, kErs7, camera).mask_of(Surface::part(goal, 0)));
+  EXPECT_GT(alone, 0);
+  EXPECT_LT(visible, alone / 2);
+}
+
+}  // namespace
+}  // namespace autocolor::learning
