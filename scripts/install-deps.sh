@@ -9,7 +9,11 @@ debian_packages=(
   libcpp-httplib-dev nlohmann-json3-dev libsqlite3-dev libsqlitecpp-dev sqlite3 libzstd-dev zlib1g-dev
   libcli11-dev libwebsocketpp-dev libasio-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  chromium
 )
+
+sudo_prefix=()
+[[ $(id -u) -eq 0 ]] || sudo_prefix=(sudo)
 
 missing=()
 for package in "${debian_packages[@]}"; do
@@ -17,10 +21,15 @@ for package in "${debian_packages[@]}"; do
 done
 if ((${#missing[@]})); then
   echo "install-deps: installing ${missing[*]}"
-  sudo_prefix=()
-  [[ $(id -u) -eq 0 ]] || sudo_prefix=(sudo)
   "${sudo_prefix[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_prefix[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# node and npm run the dashboard's tests; a machine may have its own node (not Debian's): keep it if present.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  echo "install-deps: installing nodejs npm"
+  "${sudo_prefix[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_prefix[@]}" apt-get install -y -qq --no-install-recommends nodejs npm
 fi
 
 # Browser-side packages for web/ (uPlot for the dashboard; test clients), from the npm registry.
