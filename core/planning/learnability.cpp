@@ -126,6 +126,8 @@ BandView view_band(const world::FieldStructure& field, int object, int band, con
     v_min = std::min(v_min, pixel->y());
     v_max = std::max(v_max, pixel->y());
   }
+  view.box_min_px = {u_min, v_min};
+  view.box_max_px = {u_max, v_max};
   const double box_area = (u_max - u_min) * (v_max - v_min);
   const double inside_width = std::max(0.0, std::min(u_max, double(options.intrinsics.width)) - std::max(u_min, 0.0));
   const double inside_height =

@@ -44,6 +44,7 @@ struct BandView {
   double range_mm = 0;         // from the camera to the object's axis, on the carpet plane
   double area_px = 0;          // projected box inside the image
   double inside_share = 0;     // of the projected box inside the image
+  Eigen::Vector2d box_min_px = Eigen::Vector2d::Zero(), box_max_px = Eigen::Vector2d::Zero();  // projected box
   bool occluded = false;       // another object stands between the camera and it
   bool usable = false;         // all of the options' conditions hold
 };

@@ -1,0 +1,86 @@
+// The planner's stages: MEM training on 2000 moves (target ≤ 2 s) beside a linear least-squares fit of the same
+// data (the simplest model it must beat), and the plan search on the full 648-cell grid (target ≤ 1 s) beside
+// the exhaustive oracle on a 48-cell grid.
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Dense>
+
+#include "core/planning/baselines.hpp"
+#include "core/planning/sequence_search.hpp"
+#include "tests/planning/default_field.hpp"
+#include "tests/planning/synthetic_moves.hpp"
+
+namespace autocolor::planning {
+namespace {
+
+const std::vector<MoveSample>& training_moves() {
+  static const std::vector<MoveSample> moves = test::synthetic_moves(2000, 0.1, 21);
+  return moves;
+}
+
+const MotionErrorModel& trained() {
+  static const MotionErrorModel model = MotionErrorModel::train(training_moves());
+  return model;
+}
+
+void BM_MemTrainRprop2000(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(MotionErrorModel::train(training_moves()));
+}
+BENCHMARK(BM_MemTrainRprop2000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Baseline: least squares of the three magnitudes on [|Δx|, |Δy|, |Δθ|, bits, 1].
+void BM_MemBaselineLinearFit2000(benchmark::State& state) {
+  const auto& moves = training_moves();
+  for (auto _ : state) {
+    Eigen::MatrixXd a(static_cast<Eigen::Index>(moves.size()), 9);
+    Eigen::MatrixXd b(static_cast<Eigen::Index>(moves.size()), 3);
+    for (Eigen::Index i = 0; i < a.rows(); ++i) {
+      const MoveSample& m = moves[static_cast<std::size_t>(i)];
+      a.row(i) << std::abs(m.delta.x), std::abs(m.delta.y), std::abs(m.delta.theta), 0, 0, 0, 0, 0, 1;
+      for (int c = 0; c < 5; ++c) a(i, 3 + c) = m.known.contains(kLocalizationColors[static_cast<std::size_t>(c)]);
+      b.row(i) << m.error.x_mm, m.error.y_mm, m.error.theta_rad;
+    }
+    benchmark::DoNotOptimize(a.colPivHouseholderQr().solve(b).eval());
+  }
+}
+BENCHMARK(BM_MemBaselineLinearFit2000)->Unit(benchmark::kMillisecond);
+
+void BM_MemPredict(benchmark::State& state) {
+  const MotionErrorModel& model = trained();
+  double x = 0;
+  for (auto _ : state) {
+    x += 1;
+    benchmark::DoNotOptimize(model.predict({x, 500, 0.3}, kKnownBeforeMoving));
+  }
+}
+BENCHMARK(BM_MemPredict);
+
+void BM_FeasibilityGeometricCheck648(benchmark::State& state) {
+  const world::FieldStructure field = test::default_field();
+  for (auto _ : state) benchmark::DoNotOptimize(FeasibilityModel::build(field, PoseGrid::over_play_area()));
+}
+BENCHMARK(BM_FeasibilityGeometricCheck648)->Unit(benchmark::kMillisecond);
+
+void BM_PlanSearch648Cells(benchmark::State& state) {
+  const world::FieldStructure field = test::default_field();
+  const FeasibilityModel fm = FeasibilityModel::build(field, PoseGrid::over_play_area());
+  const PathEvaluator evaluator(fm, trained(), {});
+  SearchStats stats;
+  for (auto _ : state) stats = search_plan(evaluator, {266, 334, world::deg_to_rad(-128)}).stats;
+  state.counters["candidates"] = stats.candidate_paths;
+  state.counters["steps_evaluated"] = static_cast<double>(stats.steps_evaluated);
+  state.counters["paths_completed"] = static_cast<double>(stats.paths_completed);
+}
+BENCHMARK(BM_PlanSearch648Cells)->Unit(benchmark::kMillisecond);
+
+// Baseline: the exhaustive oracle, only affordable on a 3 × 4 × 4 grid.
+void BM_PlanExhaustive48Cells(benchmark::State& state) {
+  const world::FieldStructure field = test::default_field();
+  const FeasibilityModel fm = FeasibilityModel::build(field, PoseGrid(3, 4, 4, 1800, 900));
+  const PathEvaluator evaluator(fm, trained(), {});
+  for (auto _ : state) benchmark::DoNotOptimize(exhaustive_search(evaluator, {266, 334, world::deg_to_rad(-128)}));
+}
+BENCHMARK(BM_PlanExhaustive48Cells)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+}  // namespace autocolor::planning
