@@ -1,0 +1,3 @@
+autocolor_library(localization
+  SOURCES particle_filter.cpp
+  PUBLIC autocolor::world Eigen3::Eigen)

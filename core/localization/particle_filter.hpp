@@ -1,0 +1,115 @@
+#pragma once
+// Monte Carlo localization over (x, y, θ) on the field: an odometry motion model with noise proportional to the
+// motion, a range-and-bearing likelihood per recognised landmark, low-variance resampling, and sensor resetting
+// (Augmented MCL: particles are re-drawn from the observations when the short-term average likelihood falls
+// below the long-term one), so a lost or kidnapped robot recovers. Randomness comes from the caller's generator.
+
+#include <cstddef>
+#include <random>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/world/pose.hpp"
+
+namespace autocolor::localization {
+
+// A known landmark seen at a range and bearing from the body centre (bearing left positive).
+struct LandmarkObservation {
+  Eigen::Vector2d landmark_mm = Eigen::Vector2d::Zero();  // its position in the field
+  double range_mm = 0;
+  double bearing_rad = 0;
+  double extra_range_sd_mm = 0;  // beyond the model's, e.g. from the object's pixel size (0 = none)
+};
+
+// Odometry error, as standard deviations that grow with the motion (per step, the robot frame).
+struct MotionNoise {
+  double translation_per_mm = 0.10;  // mm of translation error per mm travelled
+  double translation_per_rad = 20;   // mm per rad turned
+  double rotation_per_rad = 0.10;    // rad per rad turned
+  double rotation_per_mm = 0.0002;   // rad per mm travelled (≈ 1° a 100 mm)
+  double translation_floor_mm = 3;   // every step, so that particles stay diverse while standing
+  double rotation_floor_rad = 0.004;
+};
+
+// The measurement model: range noise proportional to the range, bearing noise constant, and a share of outliers
+// (misrecognised objects) that keeps one wrong detection from wiping out the right particles.
+struct SensorNoise {
+  double range_relative = 0.10;
+  double range_floor_mm = 50;
+  double bearing_rad = 0.07;  // 4°
+  double outlier_share = 0.05;
+};
+
+struct ParticleFilterOptions {
+  std::size_t particle_count = 500;
+  MotionNoise motion;
+  SensorNoise sensor;
+  double slow_rate = 0.01;  // Augmented MCL α_slow: long-term average likelihood
+  double fast_rate = 0.1;   // α_fast: short-term
+  // Particles are re-drawn only once the short-term average falls below this share of the long-term one, in
+  // proportion to how far below: share = 1 − fast / (ratio · slow), at most max_reset_share.
+  double reset_below_ratio = 0.5;
+  double max_reset_share = 0.25;
+  double resample_below_effective_share = 0.5;  // resample when N_eff < this · N
+  double reset_sd_range_relative = 0.05;        // noise added to observations when drawing reset particles
+  double reset_sd_bearing_rad = 0.05;
+  // The region particles may occupy: the carpet plus a margin (mm, centred on the centre spot).
+  double half_length_mm = 3200, half_width_mm = 2200;
+
+  // Says what is wrong in `error` and returns false for unusable options.
+  bool is_valid(std::string* error) const;
+};
+
+struct PoseEstimate {
+  world::Pose2D mean;                                       // weighted mean, circular mean for θ
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();     // of (x mm, y mm, θ rad)
+};
+
+// Holds its particles and scratch space, sized at construction: predict() and update() never allocate.
+// Copyable (a copy continues the same track given the same generator state).
+class ParticleFilter {
+ public:
+  explicit ParticleFilter(const ParticleFilterOptions& options = {});
+
+  // Particles around a known pose with the given standard deviations (mm, mm, rad).
+  void reset(const world::Pose2D& start, const Eigen::Vector3d& sd, std::mt19937_64& rng);
+  // Particles spread over the whole field: the robot knows nothing.
+  void reset_uniform(std::mt19937_64& rng);
+
+  // Moves every particle by the odometry (the body motion in the robot frame since the last step) with noise.
+  void predict(const world::Pose2D& odometry, std::mt19937_64& rng);
+  // Weighs particles by the observations, resamples when needed, re-draws a share from the observations when
+  // the filter looks lost. Does nothing without observations.
+  void update(std::span<const LandmarkObservation> observations, std::mt19937_64& rng);
+
+  PoseEstimate estimate() const;
+
+  std::size_t size() const { return x_.size(); }
+  world::Pose2D particle(std::size_t i) const { return {x_[i], y_[i], theta_[i]}; }
+  double weight(std::size_t i) const { return weight_[i]; }
+  // The share of particles the last update re-drew from observations (0 while the filter is confident).
+  double last_reset_share() const { return last_reset_share_; }
+  const ParticleFilterOptions& options() const { return options_; }
+
+ private:
+  double likelihood(std::size_t particle) const;  // of the prepared observations
+  void resample(std::span<const LandmarkObservation> observations, double reset_share, std::mt19937_64& rng);
+  world::Pose2D draw_from_observations(std::span<const LandmarkObservation> observations, std::mt19937_64& rng);
+  world::Pose2D draw_uniform(std::mt19937_64& rng);
+  bool inside(double x, double y) const;
+
+  ParticleFilterOptions options_;
+  std::vector<double> x_, y_, theta_, weight_;
+  std::vector<double> next_x_, next_y_, next_theta_;  // resampling scratch
+  struct PreparedObservation {
+    double x, y, range, cos_bearing, sin_bearing, inv_range_var;
+  };
+  std::vector<PreparedObservation> prepared_;
+  double slow_average_ = 0, fast_average_ = 0;
+  double last_reset_share_ = 0;
+};
+
+}  // namespace autocolor::localization

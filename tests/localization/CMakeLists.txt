@@ -1,0 +1,3 @@
+autocolor_test(localization_test
+  SOURCES particle_filter_test.cpp
+  DEPS autocolor::localization)
