@@ -1,3 +1,3 @@
 autocolor_library(localization
-  SOURCES particle_filter.cpp
-  PUBLIC autocolor::world Eigen3::Eigen)
+  SOURCES particle_filter.cpp observations.cpp
+  PUBLIC autocolor::vision autocolor::world Eigen3::Eigen)
