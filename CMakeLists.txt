@@ -20,6 +20,7 @@ include(AutocolorTargets)
 enable_testing()
 
 add_subdirectory(core)
+add_subdirectory(io)
 add_subdirectory(robot)
 add_subdirectory(db)
 add_subdirectory(server)

@@ -1,6 +1,6 @@
 include(GoogleTest)
 add_subdirectory(support)
-foreach(module color illumination world vision localization learning planning agent robot db server)
+foreach(module color io illumination world vision localization learning planning agent robot db server)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()
