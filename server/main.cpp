@@ -3,12 +3,22 @@
 
 #include <iostream>
 
+#include "server/cli/colormap_command.hpp"
 #include "server/cli/serve_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"autocolor: autonomous color learning and illumination adaptation for a robot's camera"};
   app.require_subcommand(1);
   autocolor::cli::add_serve_command(app);
-  CLI11_PARSE(app, argc, argv);
+  autocolor::cli::add_colormap_command(app);
+  // Every command's errors end here: one line on stderr, exit code 2, never a stack trace.
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "autocolor: error: " << e.what() << "\n";
+    return 2;
+  }
   return 0;
 }
