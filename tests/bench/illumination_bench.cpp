@@ -53,6 +53,20 @@ void BM_JsDistanceSparseFrames(benchmark::State& state) {
 }
 BENCHMARK(BM_JsDistanceSparseFrames)->Unit(benchmark::kMicrosecond);
 
+// Noisier frames, as many occupied bins as the busiest real ERS-7 frame (≈850).
+RgPdf busy_frame_pdf(int i) {
+  std::mt19937_64 rng(2000 + i);
+  return rg_histogram(testing::field_frame(rng, 5.5)).pdf();
+}
+
+void BM_JsDistanceSparseBusyFrames(benchmark::State& state) {
+  const RgPdf a = busy_frame_pdf(1), b = busy_frame_pdf(2);
+  state.counters["bins_a"] = double(a.bins().size());
+  state.counters["bins_b"] = double(b.bins().size());
+  for (auto _ : state) benchmark::DoNotOptimize(js_distance(a, b));
+}
+BENCHMARK(BM_JsDistanceSparseBusyFrames)->Unit(benchmark::kMicrosecond);
+
 void BM_JsDistanceBaselineDenseLoopFrames(benchmark::State& state) {
   const std::vector<double> a = frame_pdf(1).dense(), b = frame_pdf(2).dense();
   for (auto _ : state) benchmark::DoNotOptimize(testing::dense_js_distance(a, b));
