@@ -2,8 +2,12 @@ autocolor_library(learning
   SOURCES
     structure_view.cpp
     sample_extraction.cpp
+    learned_colors.cpp
+    gaze.cpp
+    pose_tracker.cpp
+    learning_session.cpp
     internal/ray_cast.cpp
     internal/known_colors.cpp
     internal/anchor.cpp
     internal/sample_spread.cpp
-  PUBLIC autocolor::world autocolor::color autocolor::opencv Eigen3::Eigen)
+  PUBLIC autocolor::world autocolor::color autocolor::illumination autocolor::agent autocolor::opencv Eigen3::Eigen)

@@ -1,3 +1,9 @@
 autocolor_test(learning_test
   SOURCES structure_view_test.cpp sample_extraction_test.cpp
   DEPS autocolor::learning)
+
+# Against the simulated ERS-7 on the shipped default scenario.
+autocolor_test(learning_sim_test
+  SOURCES simulated_learning_test.cpp
+  DEPS autocolor::learning autocolor::sim autocolor::scenario)
+target_compile_definitions(learning_sim_test PRIVATE AUTOCOLOR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/robot/scenarios")

@@ -1,0 +1,52 @@
+#include "core/learning/gaze.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/core.hpp>
+
+#include "core/learning/structure_view.hpp"
+
+namespace autocolor::learning {
+
+namespace {
+bool has_known_neighbour(const world::FieldObject& object, int band, const LearnedColors& known) {
+  for (int other : {band - 1, band + 1})
+    if (other >= 0 && other < static_cast<int>(object.bands.size()) &&
+        known.knows(object.bands[static_cast<std::size_t>(other)].color))
+      return true;
+  return false;
+}
+}  // namespace
+
+std::optional<Gaze> choose_gaze(const world::FieldStructure& field, const world::CameraIntrinsics& intrinsics,
+                                const world::HeadGeometry& geometry, const world::Pose2D& body, FieldColor color,
+                                const LearnedColors& known, const GazeOptions& options) {
+  std::optional<Gaze> best;
+  double best_score = 0;
+  for (std::size_t i = 0; i < field.objects.size(); ++i) {
+    const world::FieldObject& object = field.objects[i];
+    for (std::size_t b = 0; b < object.bands.size(); ++b) {
+      if (object.bands[b].color != color) continue;
+      // Aim from the neck at the band's middle on the object's axis.
+      const double c = std::cos(body.theta), s = std::sin(body.theta);
+      const Eigen::Vector2d neck(body.x + c * geometry.neck_forward_mm, body.y + s * geometry.neck_forward_mm);
+      const Eigen::Vector2d to_object = object.position - neck;
+      const double pan = world::normalize_angle(std::atan2(to_object.y(), to_object.x()) - body.theta);
+      if (std::abs(pan) > options.max_pan_rad + 0.5) continue;  // behind: not worth a look
+      const double middle = 0.5 * (object.bands[b].bottom_mm + object.bands[b].top_mm);
+      const double tilt = std::atan2(middle - geometry.neck_height_mm, std::max(1.0, to_object.norm() - geometry.camera_forward_mm));
+      Gaze gaze{{std::clamp(pan, -options.max_pan_rad, options.max_pan_rad),
+                 std::clamp(tilt, options.min_tilt_rad, options.max_tilt_rad)},
+                static_cast<int>(i), static_cast<int>(b), 0};
+      const StructureView view =
+          render_structure(field, intrinsics, world::camera_pose(body, gaze.head, {}, geometry));
+      gaze.visible_pixels = cv::countNonZero(view.mask_of(Surface::part(gaze.object, gaze.band)));
+      const double score = gaze.visible_pixels * (has_known_neighbour(object, gaze.band, known) ? 1.0 : options.unanchored_weight);
+      if (score > best_score) best_score = score, best = gaze;
+    }
+  }
+  return best;
+}
+
+}  // namespace autocolor::learning

@@ -1,0 +1,43 @@
+#include "core/learning/learned_colors.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <string>
+
+namespace autocolor::learning {
+
+LearnedColors::LearnedColors(const FitOptions& options) : options_(options) {
+  assert(options_.map.validation_error().empty() && options_.max_samples >= 2);
+}
+
+const color::ModelChoice& LearnedColors::learn(FieldColor color, std::span<const cv::Vec3b> samples,
+                                               std::mt19937_64& rng) {
+  assert(samples.size() >= 2);
+  std::vector<cv::Vec3b> subsample;
+  if (samples.size() > options_.max_samples) {
+    subsample.reserve(options_.max_samples);
+    std::sample(samples.begin(), samples.end(), std::back_inserter(subsample), options_.max_samples, rng);
+    samples = subsample;
+  }
+  choices_[color::label_of(color)] = color::choose_color_model(samples, options_.model_choice, rng);
+
+  std::vector<color::LabelledModel> models;
+  for (std::size_t label = 0; label < choices_.size(); ++label)
+    if (choices_[label]) {
+      color::LabelledModel& entry = models.emplace_back();
+      entry.label = static_cast<color::Label>(label);
+      entry.model = choices_[label]->model;
+    }
+  map_ = color::ColorMap::build({color::kFieldColorNames.begin(), color::kFieldColorNames.end()}, std::move(models),
+                                options_.map);
+  return *choices_[color::label_of(color)];
+}
+
+std::vector<FieldColor> LearnedColors::known() const {
+  std::vector<FieldColor> colors;
+  for (std::size_t label = 0; label < choices_.size(); ++label)
+    if (choices_[label]) colors.push_back(static_cast<FieldColor>(label));
+  return colors;
+}
+
+}  // namespace autocolor::learning

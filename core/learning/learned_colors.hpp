@@ -1,0 +1,47 @@
+#pragma once
+// Learning a color at a pose, the fitting half: the colors learned so far, each a model the bootstrap test
+// chose (core/color), and the color map rebuilt from all of them after every new color.
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "core/color/color_map.hpp"
+#include "core/color/color_model.hpp"
+#include "core/color/label.hpp"
+
+namespace autocolor::learning {
+
+using color::FieldColor;
+
+struct FitOptions {
+  std::size_t max_samples = 4000;  // a larger sample is subsampled uniformly (the bootstrap's cost grows with it)
+  color::ModelChoiceOptions model_choice;
+  color::ColorMapOptions map;
+};
+
+// Copyable value. The map's labels are the field colors (label_of(FieldColor), names kFieldColorNames).
+class LearnedColors {
+ public:
+  explicit LearnedColors(const FitOptions& options = {});
+
+  // Fits `color`'s model on the samples (>= 2), replacing any earlier one, and rebuilds the map.
+  // Randomness (subsampling, bootstrap resamples) only from `rng`.
+  const color::ModelChoice& learn(FieldColor color, std::span<const cv::Vec3b> samples, std::mt19937_64& rng);
+
+  bool knows(FieldColor color) const { return choices_[color::label_of(color)].has_value(); }
+  std::vector<FieldColor> known() const;
+  const std::optional<color::ModelChoice>& choice(FieldColor color) const { return choices_[color::label_of(color)]; }
+  // The map of every color learned so far; nullptr before the first.
+  const color::ColorMap* map() const { return map_ ? &*map_ : nullptr; }
+
+ private:
+  FitOptions options_;
+  std::array<std::optional<color::ModelChoice>, color::kFieldColorCount> choices_;
+  std::optional<color::ColorMap> map_;
+};
+
+}  // namespace autocolor::learning

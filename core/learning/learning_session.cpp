@@ -1,0 +1,172 @@
+#include "core/learning/learning_session.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <variant>
+
+namespace autocolor::learning {
+
+std::string SessionOptions::validation_error() const {
+  if (scan_pans_rad.empty()) return "scan_pans_rad must not be empty";
+  if (frames_per_scan_pan < 1 || frames_per_look < 1) return "frames_per_scan_pan and frames_per_look must be >= 1";
+  if (max_settle_frames < 0 || !(settled_head_rad > 0)) return "max_settle_frames must be >= 0, settled_head_rad > 0";
+  if (!(max_walk_s > 0)) return "max_walk_s must be > 0";
+  if (!(illumination_frame_share >= 0 && illumination_frame_share <= 1)) return "illumination_frame_share must be in [0, 1]";
+  if (std::string error = extraction.validation_error(); !error.empty()) return "extraction: " + error;
+  if (std::string error = fit.map.validation_error(); !error.empty()) return "fit.map: " + error;
+  return {};
+}
+
+namespace {
+
+class Session {
+ public:
+  Session(agent::Robot& robot, const world::FieldStructure& field, PoseTracker& tracker, const SessionOptions& options,
+          std::mt19937_64& rng, const StepCallback& on_step)
+      : robot_(robot),
+        field_(field),
+        intrinsics_(robot.describe().intrinsics),
+        tracker_(tracker),
+        options_(options),
+        rng_(rng),
+        on_step_(on_step),
+        result_{LearnedColors(options.fit), {}, {}, 0, 0, {}} {}
+
+  SessionResult run(const world::Pose2D& start, std::span<const LearningStep> plan) {
+    const double started = robot_.now();
+    tracker_.reset(start);
+    robot_.take_odometry();  // motion before the session is not ours
+    for (FieldColor color : {FieldColor::Green, FieldColor::White}) scan(color);
+    for (const LearningStep& step : plan) move_and_learn(step);
+    robot_.set_head(options_.walking_head);
+    result_.robot_seconds = robot_.now() - started;
+    result_.believed_pose = tracker_.pose();
+    return std::move(result_);
+  }
+
+ private:
+  agent::CameraFrame frame() {
+    std::optional<agent::CameraFrame> frame = robot_.next_frame();
+    if (!frame) throw std::runtime_error("learning session: the robot's camera ended mid-session");
+    ++result_.frames;
+    tracker_.on_odometry(robot_.take_odometry());
+    tracker_.on_frame(*frame, result_.colors.map());
+    if (result_.illumination_histograms.size() < options_.max_illumination_histograms &&
+        std::bernoulli_distribution(options_.illumination_frame_share)(rng_)) {
+      illumination::RgHistogram histogram = illumination::rg_histogram(frame->image);
+      if (histogram.pixel_count() > 0) result_.illumination_histograms.push_back(histogram.pdf());
+    }
+    return std::move(*frame);
+  }
+
+  // Points the head and waits until the joints report it there (or the wait runs out).
+  void settle_head(const world::HeadAngles& head) {
+    robot_.set_head(head);
+    for (int i = 0; i < options_.max_settle_frames; ++i) {
+      const agent::CameraFrame seen = frame();
+      if (std::abs(seen.head.pan - head.pan) < options_.settled_head_rad &&
+          std::abs(seen.head.tilt - head.tilt) < options_.settled_head_rad)
+        return;
+    }
+  }
+
+  // Samples `color` in one frame into `samples`, keeping the outcome's counts.
+  void sample_frame(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples) {
+    const agent::CameraFrame seen = frame();
+    const BelievedView view{tracker_.pose(), seen.head, tracker_.uncertainty(), options_.head_geometry};
+    const ExtractionResult extraction =
+        extract_color_samples(field_, intrinsics_, view, seen.image, color, result_.colors.map(), options_.extraction);
+    ++outcome.frames_looked;
+    outcome.message = extraction.message;
+    if (!extraction.ok()) {
+      outcome.rejection = extraction.rejection;
+      return;
+    }
+    ++outcome.frames_accepted;
+    outcome.anchored = outcome.anchored || extraction.anchored;
+    samples.insert(samples.end(), extraction.samples.begin(), extraction.samples.end());
+  }
+
+  void finish(StepOutcome& outcome, std::vector<cv::Vec3b>& samples) {
+    if (outcome.frames_accepted > 0 && samples.size() >= options_.extraction.min_pixels) {
+      const color::ModelChoice& choice = result_.colors.learn(outcome.color, samples, rng_);
+      outcome.learned = true;
+      outcome.samples = samples.size();
+      outcome.model = std::holds_alternative<color::GaussianModel>(choice.model) ? "gaussian" : "histogram";
+    }
+    outcome.finished_s = robot_.now();
+    result_.steps.push_back(outcome);
+    if (on_step_) on_step_(outcome);
+  }
+
+  StepOutcome begin(FieldColor color) {
+    StepOutcome outcome;
+    outcome.index = result_.steps.size();
+    outcome.color = color;
+    outcome.started_s = robot_.now();
+    return outcome;
+  }
+
+  // Green from the carpet and white from the lines, panning the head at the start pose.
+  void scan(FieldColor color) {
+    StepOutcome outcome = begin(color);
+    outcome.scanned = true;
+    std::vector<cv::Vec3b> samples;
+    for (double pan : options_.scan_pans_rad) {
+      settle_head({pan, options_.scan_tilt_rad});
+      for (int i = 0; i < options_.frames_per_scan_pan; ++i) sample_frame(color, outcome, samples);
+    }
+    outcome.believed_pose = tracker_.pose();
+    outcome.uncertainty = tracker_.uncertainty();
+    finish(outcome, samples);
+  }
+
+  void move_and_learn(const LearningStep& step) {
+    StepOutcome outcome = begin(step.color);
+    outcome.target = step.target;
+    robot_.set_head(options_.walking_head);
+    robot_.walk(agent::WalkCommand::absolute(step.target, tracker_.pose()));
+    const double walk_started = robot_.now();
+    while (robot_.is_walking()) {
+      if (robot_.now() - walk_started > options_.max_walk_s) {
+        robot_.stop_walking();
+        break;
+      }
+      frame();
+    }
+    outcome.believed_pose = tracker_.pose();
+    outcome.uncertainty = tracker_.uncertainty();
+    std::vector<cv::Vec3b> samples;
+    const std::optional<Gaze> gaze = choose_gaze(field_, intrinsics_, options_.head_geometry, tracker_.pose(),
+                                                 step.color, result_.colors, options_.gaze);
+    if (!gaze) {
+      outcome.rejection = Rejection::NotInView;
+      outcome.message = std::string("no ") + std::string(color::name_of(step.color)) + " band can be brought into view";
+    } else {
+      settle_head(gaze->head);
+      for (int i = 0; i < options_.frames_per_look; ++i) sample_frame(step.color, outcome, samples);
+    }
+    finish(outcome, samples);
+  }
+
+  agent::Robot& robot_;
+  const world::FieldStructure& field_;
+  const world::CameraIntrinsics intrinsics_;
+  PoseTracker& tracker_;
+  const SessionOptions& options_;
+  std::mt19937_64& rng_;
+  const StepCallback& on_step_;
+  SessionResult result_;
+};
+
+}  // namespace
+
+SessionResult run_learning_session(agent::Robot& robot, const world::FieldStructure& field, const world::Pose2D& start,
+                                   std::span<const LearningStep> plan, PoseTracker& tracker,
+                                   const SessionOptions& options, std::mt19937_64& rng, const StepCallback& on_step) {
+  if (const std::string error = options.validation_error(); !error.empty())
+    throw std::invalid_argument("learning session options: " + error);
+  return Session(robot, field, tracker, options, rng, on_step).run(start, plan);
+}
+
+}  // namespace autocolor::learning

@@ -1,0 +1,85 @@
+#pragma once
+// A learning session (Algorithm 2 line 9, Algorithm 1 lines 2-3): green and white by scanning in place at the
+// start pose, then each planned (pose, color) step through an agent::Robot: walk there from the believed pose,
+// point the head at the color's best band, take samples over a few frames, fit the color, rebuild the map.
+// Frames picked at random on the way give the illumination's (r, g) histograms. Time is the robot's.
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <random>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/agent/robot.hpp"
+#include "core/illumination/rg_histogram.hpp"
+#include "core/learning/gaze.hpp"
+#include "core/learning/learned_colors.hpp"
+#include "core/learning/pose_tracker.hpp"
+#include "core/learning/sample_extraction.hpp"
+#include "core/world/field.hpp"
+
+namespace autocolor::learning {
+
+// One planned step: go to `target` and learn `color` there.
+struct LearningStep {
+  world::Pose2D target;
+  FieldColor color = FieldColor::Yellow;
+};
+
+struct StepOutcome {
+  std::size_t index = 0;              // in the session: scans first, then the planned steps
+  FieldColor color = FieldColor::Green;
+  bool scanned = false;               // learned by scanning in place at the start pose
+  std::optional<world::Pose2D> target;  // a planned step's target
+  world::Pose2D believed_pose;        // when it looked
+  PoseUncertainty uncertainty;        // of the believed pose when it looked
+  bool learned = false;
+  Rejection rejection = Rejection::None;  // of the last frame rejected (None when every frame gave samples)
+  std::string message;                // the last extraction's message, or what went wrong
+  std::size_t samples = 0;            // pixels the model was fitted on (before subsampling)
+  int frames_looked = 0, frames_accepted = 0;
+  bool anchored = false;              // a known band registered the region in an accepted frame
+  std::string model;                  // "gaussian" or "histogram" when learned
+  double started_s = 0, finished_s = 0;  // robot time
+};
+
+struct SessionOptions {
+  std::vector<double> scan_pans_rad = {-1.2, -0.8, -0.4, 0.0, 0.4, 0.8, 1.2};
+  double scan_tilt_rad = -0.45;         // the carpet and its lines fill the view
+  int frames_per_scan_pan = 2;
+  int frames_per_look = 4;
+  int max_settle_frames = 30;           // the head reaches its target within this many frames, or looks anyway
+  double settled_head_rad = 0.02;
+  double max_walk_s = 90;               // a walk not done by then is stopped where it is
+  world::HeadAngles walking_head{0.0, -0.1};
+  double illumination_frame_share = 0.15;  // chance each frame joins the illumination's histograms
+  std::size_t max_illumination_histograms = 50;
+  world::HeadGeometry head_geometry;
+  ExtractionOptions extraction;
+  FitOptions fit;
+  GazeOptions gaze;
+
+  std::string validation_error() const;  // empty when valid
+};
+
+struct SessionResult {
+  LearnedColors colors;
+  std::vector<StepOutcome> steps;
+  std::vector<illumination::RgPdf> illumination_histograms;  // Algorithm 1 line 3
+  double robot_seconds = 0;   // from the session's start to its end, robot time
+  std::size_t frames = 0;
+  world::Pose2D believed_pose;  // at the end
+};
+
+using StepCallback = std::function<void(const StepOutcome&)>;
+
+// The robot must stand at `start` (the tracker is reset there). Throws std::runtime_error when the robot's
+// camera ends mid-session, std::invalid_argument for invalid options. Randomness only from `rng`.
+SessionResult run_learning_session(agent::Robot& robot, const world::FieldStructure& field, const world::Pose2D& start,
+                                   std::span<const LearningStep> plan, PoseTracker& tracker,
+                                   const SessionOptions& options, std::mt19937_64& rng,
+                                   const StepCallback& on_step = {});
+
+}  // namespace autocolor::learning

@@ -1,0 +1,134 @@
+// Learning against the simulated ERS-7 on the default scenario: the projection against the simulator's
+// per-pixel ground truth, and a whole session learning the five localization colors.
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "core/color/evaluation.hpp"
+#include "core/learning/learning_session.hpp"
+#include "core/learning/structure_view.hpp"
+#include "robot/scenario/scenario.hpp"
+#include "robot/sim/frame_simulator.hpp"
+#include "robot/sim/simulated_robot.hpp"
+
+namespace autocolor::learning {
+namespace {
+
+const scenario::Scenario& default_scenario() {
+  static const scenario::Scenario loaded = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/default.json");
+  return loaded;
+}
+
+// Seeded camera poses on the field looking at its objects: a random body pose, the head panned towards a random
+// object and tilted to its middle, so every frame shows something of the structure.
+std::vector<world::CameraPose> looking_poses(const world::FieldStructure& field, int count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> x(-2300, 2300), y(-1500, 1500), jitter(-0.25, 0.25);
+  std::uniform_int_distribution<std::size_t> pick(0, field.objects.size() - 1);
+  std::vector<world::CameraPose> poses;
+  while (static_cast<int>(poses.size()) < count) {
+    const world::FieldObject& object = field.objects[pick(rng)];
+    const world::Pose2D body{x(rng), y(rng), 0};
+    const Eigen::Vector2d to = object.position - body.position();
+    if (to.norm() < 500 || to.norm() > 3000) continue;
+    const double heading = std::atan2(to.y(), to.x()) + jitter(rng);
+    const double tilt = std::atan2(0.5 * object.top_mm() - 260, to.norm()) + 0.3 * jitter(rng);
+    poses.push_back(world::camera_pose({body.x, body.y, heading}, {0, tilt}));
+  }
+  return poses;
+}
+
+double iou(const cv::Mat1b& a, const cv::Mat1b& b) {
+  cv::Mat1b both, either;
+  cv::bitwise_and(a, b, both);
+  cv::bitwise_or(a, b, either);
+  const int union_pixels = cv::countNonZero(either);
+  return union_pixels == 0 ? 1.0 : static_cast<double>(cv::countNonZero(both)) / union_pixels;
+}
+
+TEST(SimulatedLearning, ProjectionMatchesTheSimulatorsGroundTruth) {
+  // Both cast pixel-centre rays through the same camera model against the same solids; they differ only at
+  // silhouette edges (single precision in the simulator) and where a line meets the carpet's edge.
+  const scenario::Scenario& scene = default_scenario();
+  sim::FrameSimulator simulator(scene);
+  std::mt19937_64 rng(3);
+  sim::SimulatedFrame frame;
+  const world::CameraIntrinsics intrinsics;
+  for (FieldColor color : {FieldColor::Green, FieldColor::White, FieldColor::Pink, FieldColor::Yellow, FieldColor::Blue}) {
+    double intersection = 0, union_pixels = 0;
+    for (const world::CameraPose& camera : looking_poses(scene.field, 20, 17)) {
+      simulator.render(camera, scene.lighting.at(0), rng, frame);
+      const StructureView view = render_structure(scene.field, intrinsics, camera);
+      cv::Mat1b predicted, truth, both, either;
+      cv::compare(view.labels, color::label_of(color), predicted, cv::CMP_EQ);
+      cv::compare(frame.labels, color::label_of(color), truth, cv::CMP_EQ);
+      cv::bitwise_and(predicted, truth, both);
+      cv::bitwise_or(predicted, truth, either);
+      intersection += cv::countNonZero(both);
+      union_pixels += cv::countNonZero(either);
+    }
+    ASSERT_GT(union_pixels, 0);
+    EXPECT_GE(intersection / union_pixels, 0.98) << color::name_of(color);
+  }
+}
+
+// A plan like the heuristic one of [7]: yellow from the yellow goal, pink from the beacon whose other band is
+// yellow, blue from the blue goal, each from 1.1 m in front of the object towards the field's centre.
+std::vector<LearningStep> facing_plan(const world::FieldStructure& field) {
+  auto in_front = [](const world::FieldObject& object, FieldColor color) {
+    const Eigen::Vector2d towards_centre = -object.position.normalized();
+    const Eigen::Vector2d at = object.position + 1100 * towards_centre;
+    return LearningStep{{at.x(), at.y(), std::atan2(-towards_centre.y(), -towards_centre.x())}, color};
+  };
+  std::vector<LearningStep> plan;
+  plan.push_back(in_front(*field.find("goal-yellow"), FieldColor::Yellow));
+  plan.push_back(in_front(*field.find("beacon-pink-yellow"), FieldColor::Pink));
+  plan.push_back(in_front(*field.find("goal-blue"), FieldColor::Blue));
+  return plan;
+}
+
+TEST(SimulatedLearning, ASessionOnTheDefaultFieldLearnsTheFiveColorsWith90PercentRecall) {
+  const scenario::Scenario& scene = default_scenario();
+  sim::SimulatedRobot robot(scene);
+  DeadReckoning tracker;
+  std::mt19937_64 rng(21);
+  const SessionOptions options;
+  std::vector<StepOutcome> reported;
+  const std::vector<LearningStep> plan = facing_plan(scene.field);
+  const SessionResult result = run_learning_session(robot, scene.field, scene.start_poses.at(0), plan, tracker,
+                                                    options, rng, [&](const StepOutcome& step) { reported.push_back(step); });
+  ASSERT_EQ(reported.size(), 5u);
+  for (const StepOutcome& step : result.steps)
+    EXPECT_TRUE(step.learned) << color::name_of(step.color) << ": " << step.message;
+  ASSERT_NE(result.colors.map(), nullptr);
+  EXPECT_GE(result.illumination_histograms.size(), 3u);  // enough for an illumination model
+  EXPECT_LT(result.robot_seconds, 180);                  // DESIGN §6: at most 3 minutes of robot time
+  std::cout << "robot seconds " << result.robot_seconds << ", frames " << result.frames << ", histograms "
+            << result.illumination_histograms.size() << "\n";
+  for (const StepOutcome& step : result.steps)
+    std::cout << color::name_of(step.color) << ": " << step.message << " [" << step.model << ", "
+              << step.frames_accepted << "/" << step.frames_looked << " frames, sd " << step.uncertainty.position_mm
+              << " mm " << world::rad_to_deg(step.uncertainty.heading_rad) << " deg]\n";
+
+  // 20 ground-truth frames from poses the session never stood at.
+  sim::FrameSimulator simulator(scene);
+  std::vector<color::LabelledFrame> frames;
+  sim::SimulatedFrame frame;
+  for (const world::CameraPose& camera : looking_poses(scene.field, 20, 99)) {
+    simulator.render(camera, scene.lighting.at(0), rng, frame);
+    frames.push_back({frame.image.clone(), frame.labels.clone()});
+  }
+  const std::vector<std::string> names(color::kFieldColorNames.begin(), color::kFieldColorNames.end());
+  const color::SegmentationScore score = color::evaluate_segmentation(*result.colors.map(), frames, names);
+  for (FieldColor color : {FieldColor::Green, FieldColor::White, FieldColor::Pink, FieldColor::Yellow, FieldColor::Blue}) {
+    const color::LabelScore& label = score.per_label[color::label_of(color)];
+    std::cout << color::name_of(color) << " recall " << label.recall() << " precision " << label.precision() << "\n";
+    EXPECT_GE(label.recall(), 0.90) << color::name_of(color);
+  }
+}
+
+}  // namespace
+}  // namespace autocolor::learning
