@@ -1,0 +1,48 @@
+#pragma once
+// The planner's training phase on the simulated ERS-7 (Algorithm 2, lines 1-3): the robot walks between random
+// target poses while two particle filters run, one given every landmark (all colors known: the reference) and
+// one given only the landmarks whose colors are all in a random subset. Each move yields a MoveSample (the
+// commanded move, the subset, the subset filter's error against the reference at the end) and, for each planned
+// color outside the subset, one learning attempt counted in the FM's cell of the true pose.
+//
+// Simplifications, on purpose: the legs are the simulator's (LeggedMotion: slip, drift, scuffing), but
+// landmark observations come from the true pose with range/bearing noise instead of rendered frames through the
+// vision pipeline, which keeps 2000 moves to seconds. An attempt succeeds when the band is usable from the true
+// pose, offered by the structure rule, and the band's box projected from the believed pose overlaps the true
+// box by at least `min_attempt_overlap` (pose error misplaces the sampled region).
+
+#include <cstddef>
+#include <random>
+#include <vector>
+
+#include "core/localization/particle_filter.hpp"
+#include "core/planning/feasibility_model.hpp"
+#include "core/planning/motion_error_model.hpp"
+#include "robot/scenario/scenario.hpp"
+#include "robot/sim/legged_motion.hpp"
+
+namespace autocolor::planner_training {
+
+struct TrainingPhaseOptions {
+  std::size_t moves = 2000;
+  double frame_period_s = 1.0 / 30;
+  int frames_per_update = 3;        // the filters run at 10 Hz
+  double max_move_s = 40;           // a walk still going after this is cut short
+  std::size_t particles = 300;
+  double range_noise_relative = 0.08, bearing_noise_rad = 0.05;
+  double min_attempt_overlap = 0.5;  // intersection over union of the true and believed band boxes
+  planning::ViewOptions view;
+  sim::GaitOptions gait;
+};
+
+struct TrainingPhaseResult {
+  std::vector<planning::MoveSample> moves;
+  planning::FeasibilityCounts counts;
+  double robot_seconds = 0;  // simulated walking time
+};
+
+// Runs the phase on the scenario's field from its first start pose. Deterministic for a given generator state.
+TrainingPhaseResult run_training_phase(const scenario::Scenario& scenario, const planning::PoseGrid& grid,
+                                       const TrainingPhaseOptions& options, std::mt19937_64& rng);
+
+}  // namespace autocolor::planner_training
