@@ -2,3 +2,4 @@
 add_subdirectory(scenario)
 add_subdirectory(sim)
 add_subdirectory(sources)
+add_subdirectory(training)
