@@ -250,9 +250,14 @@ void parse_light(const Node& node, LightGeometry& light) {
   }
 }
 
-// Whether an upright footprint (a circle of `radius` round `centre`) lies inside the room.
-bool inside_room(const Room& room, const Eigen::Vector2d& centre, double radius) {
-  return std::abs(centre.x()) + radius < 0.5 * room.length_mm && std::abs(centre.y()) + radius < 0.5 * room.width_mm;
+// Whether an upright footprint lies inside the room: a box of depth × width turned by `facing` (radians), or a
+// circle when `radius` > 0.
+bool inside_room(const Room& room, const Eigen::Vector2d& centre, double radius, double depth = 0, double width = 0,
+                 double facing = 0) {
+  const double c = std::abs(std::cos(facing)), s = std::abs(std::sin(facing));
+  const double reach_x = std::max(radius, 0.5 * (c * depth + s * width));
+  const double reach_y = std::max(radius, 0.5 * (s * depth + c * width));
+  return std::abs(centre.x()) + reach_x < 0.5 * room.length_mm && std::abs(centre.y()) + reach_y < 0.5 * room.width_mm;
 }
 
 }  // namespace
@@ -291,8 +296,8 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source_na
     const Node node = objects.element(i);
     world::FieldObject object = parse_object(node);
     unique_id(node, object.id);
-    const double reach = std::max({object.radius_mm, 0.5 * std::hypot(object.width_mm, object.depth_mm)});
-    if (!inside_room(scenario.room, object.position, reach)) node.child("position").fail("the object lies outside the room");
+    if (!inside_room(scenario.room, object.position, object.radius_mm, object.depth_mm, object.width_mm, object.facing_rad))
+      node.child("position").fail("the object lies outside the room");
     scenario.field.objects.push_back(std::move(object));
   }
   if (root.has("clutter")) {
@@ -301,7 +306,7 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source_na
       const Node node = clutter.element(i);
       ClutterBox box = parse_clutter(node);
       unique_id(node, box.id);
-      if (!inside_room(scenario.room, box.position, 0.5 * std::hypot(box.width_mm, box.depth_mm)))
+      if (!inside_room(scenario.room, box.position, 0, box.depth_mm, box.width_mm, box.facing_rad))
         node.child("position").fail("the clutter lies outside the room");
       if (scenario.field.on_carpet(box.position)) node.child("position").fail("clutter must stand off the carpet");
       scenario.clutter.push_back(std::move(box));

@@ -5,7 +5,7 @@ namespace autocolor::sim {
 Eigen::Vector3f field_color_reflectance(color::FieldColor color) {
   using color::FieldColor;
   switch (color) {
-    case FieldColor::Green: return {0.05f, 0.20f, 0.07f};     // carpet
+    case FieldColor::Green: return {0.035f, 0.15f, 0.05f};     // carpet
     case FieldColor::White: return {0.78f, 0.78f, 0.74f};     // lines, beacon poles
     case FieldColor::Orange: return {0.80f, 0.24f, 0.035f};   // ball
     case FieldColor::Pink: return {0.80f, 0.20f, 0.33f};      // beacon bands

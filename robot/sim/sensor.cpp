@@ -96,6 +96,7 @@ void CameraSensor::expose(const SurfaceImage& surfaces, const std::vector<Materi
   const float electrons = static_cast<float>(options_.full_well_electrons);
   const float read_variance = static_cast<float>(options_.read_noise_electrons * options_.read_noise_electrons);
   const float top_index = static_cast<float>(encode_.size() - 1);
+  const float boost = static_cast<float>(options_.saturation_boost);
   GaussianStream gaussian(rng, gaussian_);
   for (int row = 0; row < height_; ++row) {
     const std::uint8_t* material = surfaces.material.ptr<std::uint8_t>(row);
@@ -104,13 +105,18 @@ void CameraSensor::expose(const SurfaceImage& surfaces, const std::vector<Materi
     const Eigen::Array3f* vignetting = &vignetting_[static_cast<std::size_t>(row * width_)];
     for (int col = 0; col < width_; ++col) {
       const Eigen::Array3f raw = material_raw_[material[col]] * (shade[col] * vignetting[col]);
-      float encoded[3];
+      float balanced[3];
       for (int c = 0; c < 3; ++c) {
         // Shot noise (Poisson, as a Gaussian) plus read noise, in electrons; the raw pixel saturates at full well.
         const float signal = raw[c] * electrons;
         const float noisy = signal + std::sqrt(signal + read_variance) * gaussian.next();
-        const float output = std::clamp(noisy / electrons, 0.0f, 1.0f) * white_balance_gain_[c];
-        encoded[c] = encode_[static_cast<std::size_t>(std::min(output, 1.0f) * top_index + 0.5f)];
+        balanced[c] = std::clamp(noisy / electrons, 0.0f, 1.0f) * white_balance_gain_[c];
+      }
+      const float luminance = 0.2126f * balanced[0] + 0.7152f * balanced[1] + 0.0722f * balanced[2];
+      float encoded[3];
+      for (int c = 0; c < 3; ++c) {
+        const float corrected = std::clamp(balanced[c] + boost * (balanced[c] - luminance), 0.0f, 1.0f);
+        encoded[c] = encode_[static_cast<std::size_t>(corrected * top_index + 0.5f)];
       }
       const color::Ycc ycc = color::rgb_to_ycc({encoded[0], encoded[1], encoded[2]});
       pixel[col] = {color::clamp_to_byte(ycc.y), color::clamp_to_byte(ycc.cb), color::clamp_to_byte(ycc.cr)};

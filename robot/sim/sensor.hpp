@@ -1,6 +1,6 @@
 #pragma once
 // The ERS-7's image formation: light on each surface → raw sensor signal with shot and read noise → fixed
-// white balance and gain (calibrated once, never adapted) → clipping → sRGB gamma → YCbCr.
+// white balance and gain (calibrated once, never adapted) → color correction → clipping → sRGB gamma → YCbCr.
 
 #include <array>
 #include <random>
@@ -26,6 +26,9 @@ struct SensorOptions {
   Eigen::Vector3d channel_sensitivity{0.75, 1.0, 0.55};
   double full_well_electrons = 2600;  // electrons at raw saturation: sets the shot noise
   double read_noise_electrons = 6;
+  // The color-correction matrix every small-sensor camera applies after white balance, modelled as a saturation
+  // boost in linear RGB: rgb + boost (rgb - luminance). It also amplifies chroma noise more than luma noise.
+  double saturation_boost = 0.6;
   // Per-channel gain at the image corners (radial, r^2 falloff from 1 at the centre): darker, bluish corners.
   Eigen::Vector3d corner_gain{0.50, 0.58, 0.80};
 };
