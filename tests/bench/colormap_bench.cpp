@@ -68,10 +68,23 @@ YccImage field_frame() {
   return frame;
 }
 
+// Worst case for the cache: every pixel uniform over the cube, so lookups spread over the whole 2 MiB table.
+YccImage uniform_frame() {
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<int> level(0, 255);
+  YccImage frame(160, 208);
+  for (cv::Vec3b& p : frame)
+    p = cv::Vec3b(static_cast<uchar>(level(rng)), static_cast<uchar>(level(rng)), static_cast<uchar>(level(rng)));
+  return frame;
+}
+
+// Argument 0: the field frame; 1: the uniform frame.
+YccImage frame_for(const benchmark::State& state) { return state.range(0) == 0 ? field_frame() : uniform_frame(); }
+
 // Baseline: the plain per-pixel index computation and lookup over the same frame and table.
 void BM_ApplyPlainLookup(benchmark::State& state) {
   const ColorMap map = ColorMap::build(kNames, gaussian_models(), {7, 0.995, 2});
-  const YccImage frame = field_frame();
+  const YccImage frame = frame_for(state);
   LabelImage out(frame.size());
   const Label* table = map.table().data();
   for (auto _ : state) {
@@ -83,11 +96,11 @@ void BM_ApplyPlainLookup(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * frame.total()));
 }
-BENCHMARK(BM_ApplyPlainLookup);
+BENCHMARK(BM_ApplyPlainLookup)->ArgName("uniform")->Arg(0)->Arg(1);
 
 void BM_ColorMapApply(benchmark::State& state) {
   const ColorMap map = ColorMap::build(kNames, gaussian_models(), {7, 0.995, 2});
-  const YccImage frame = field_frame();
+  const YccImage frame = frame_for(state);
   LabelImage out(frame.size());
   for (auto _ : state) {
     map.apply(frame, out);
@@ -95,7 +108,7 @@ void BM_ColorMapApply(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * frame.total()));
 }
-BENCHMARK(BM_ColorMapApply);
+BENCHMARK(BM_ColorMapApply)->ArgName("uniform")->Arg(0)->Arg(1);
 
 // Baseline: every cell evaluated on its own (precomputed precision matrices, no row decomposition), one thread.
 void BM_BuildPerCellGaussians(benchmark::State& state) {
