@@ -23,14 +23,14 @@ struct SensorOptions {
   // Linear output (1 = the top code) a reflectance-1 horizontal surface gets under the calibration light.
   double output_white = 0.92;
   // Relative sensitivity of the raw red, green and blue pixels (small CMOS pixels see little blue).
-  Eigen::Vector3d channel_sensitivity{0.75, 1.0, 0.55};
-  double full_well_electrons = 2600;  // electrons at raw saturation: sets the shot noise
-  double read_noise_electrons = 6;
+  Eigen::Vector3d channel_sensitivity{0.75, 1.0, 0.70};
+  double full_well_electrons = 20000;  // electrons at raw saturation: sets the shot noise
+  double read_noise_electrons = 12;
   // The color-correction matrix every small-sensor camera applies after white balance, modelled as a saturation
   // boost in linear RGB: rgb + boost (rgb - luminance). It also amplifies chroma noise more than luma noise.
   double saturation_boost = 0.6;
   // Per-channel gain at the image corners (radial, r^2 falloff from 1 at the centre): darker, bluish corners.
-  Eigen::Vector3d corner_gain{0.50, 0.58, 0.80};
+  Eigen::Vector3d corner_gain{0.30, 0.42, 0.72};
 };
 
 class CameraSensor {
