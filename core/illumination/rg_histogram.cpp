@@ -10,11 +10,14 @@ namespace autocolor::illumination {
 
 template <typename Weight>
 RgPdf RgPdf::from_dense(std::span<const Weight> weights) {
-  assert(weights.size() == static_cast<std::size_t>(kRgBinCount));
+  if (weights.size() != static_cast<std::size_t>(kRgBinCount))
+    throw std::invalid_argument("RgPdf: expected " + std::to_string(kRgBinCount) + " bins, got " +
+                                std::to_string(weights.size()));
   double total = 0;
   std::size_t non_zero = 0;
   for (const Weight w : weights) {
-    assert(w >= 0 && "histogram weights are non-negative");
+    if (!(w >= 0) || !std::isfinite(static_cast<double>(w)))
+      throw std::invalid_argument("RgPdf: bin weights must be finite and non-negative");
     total += static_cast<double>(w);
     non_zero += w > 0;
   }

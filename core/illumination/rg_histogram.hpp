@@ -29,7 +29,8 @@ inline constexpr double kDefaultMinRgbSum = 64.0;
 class RgPdf {
  public:
   RgPdf() = default;
-  // weights: kRgBinCount non-negative values of any scale (counts, masses); normalised here.
+  // weights: kRgBinCount finite non-negative values of any scale (counts, masses); normalised here.
+  // Throws std::invalid_argument otherwise.
   static RgPdf from_weights(std::span<const double> weights);
   static RgPdf from_counts(std::span<const std::uint32_t> counts);
 

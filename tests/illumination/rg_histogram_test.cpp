@@ -120,5 +120,15 @@ TEST(RgPdf, NormalisesAndKeepsOnlyNonZeroBinsInOrder) {
   EXPECT_TRUE(RgHistogram().pdf().empty());
 }
 
+TEST(RgPdf, RejectsWrongSizesAndNegativeOrNonFiniteWeights) {
+  EXPECT_THROW(RgPdf::from_weights(std::vector<double>(100, 1.0)), std::invalid_argument);
+  std::vector<double> weights(kRgBinCount, 1.0);
+  weights[7] = -1;
+  EXPECT_THROW(RgPdf::from_weights(weights), std::invalid_argument);
+  weights[7] = std::nan("");
+  EXPECT_THROW(RgPdf::from_weights(weights), std::invalid_argument);
+  EXPECT_THROW(rg_histogram(color::YccImage(2, 2), 0.0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace autocolor::illumination
