@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/localization/internal/fast_atan2.hpp"
 #include "core/localization/internal/random.hpp"
 
 namespace autocolor::localization {
@@ -104,7 +105,7 @@ double ParticleFilter::likelihood(std::size_t i) const {
     // The landmark's direction in this particle's frame against the observed direction: their angle apart.
     const double ahead = c * dx + s * dy, left = -s * dx + c * dy;
     const double bearing_error =
-        std::atan2(left * o.cos_bearing - ahead * o.sin_bearing, ahead * o.cos_bearing + left * o.sin_bearing);
+        internal::fast_atan2(left * o.cos_bearing - ahead * o.sin_bearing, ahead * o.cos_bearing + left * o.sin_bearing);
     const double range_error = expected_range - o.range;
     const double mahalanobis =
         range_error * range_error * o.inv_range_var + bearing_error * bearing_error * inv_bearing_var;

@@ -1,9 +1,9 @@
 #pragma once
-// Cheap draws from a caller's std::mt19937_64 for the filter's inner loops: uniforms from the top 53 bits, normals
-// by Box–Muller in pairs. Same generator state in, same numbers out.
+// Cheap draws from a caller's std::mt19937_64 for the filter's inner loops: uniforms from the top 53 bits,
+// normals by Marsaglia's polar method in pairs (one generator call per attempt). Same state in, same numbers out.
 
 #include <cmath>
-#include <numbers>
+#include <cstdint>
 #include <random>
 
 namespace autocolor::localization::internal {
@@ -17,11 +17,17 @@ class NormalSampler {
       has_spare_ = false;
       return spare_;
     }
-    const double radius = std::sqrt(-2.0 * std::log(1.0 - uniform01(rng)));  // 1 − u avoids log(0)
-    const double angle = 2.0 * std::numbers::pi * uniform01(rng);
-    spare_ = radius * std::sin(angle);
+    double u, v, s;
+    do {
+      const std::uint64_t bits = rng();  // two 32-bit uniforms in (-1, 1)
+      u = static_cast<double>(static_cast<std::uint32_t>(bits)) * 0x1.0p-31 - 1.0;
+      v = static_cast<double>(static_cast<std::uint32_t>(bits >> 32)) * 0x1.0p-31 - 1.0;
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double scale = std::sqrt(-2.0 * std::log(s) / s);
+    spare_ = v * scale;
     has_spare_ = true;
-    return radius * std::cos(angle);
+    return u * scale;
   }
 
  private:
