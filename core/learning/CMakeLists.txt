@@ -10,4 +10,5 @@ autocolor_library(learning
     internal/known_colors.cpp
     internal/anchor.cpp
     internal/sample_spread.cpp
+    internal/view_registration.cpp
   PUBLIC autocolor::world autocolor::color autocolor::illumination autocolor::agent autocolor::opencv Eigen3::Eigen)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <string>
+#include <variant>
 
 namespace autocolor::learning {
 
@@ -19,7 +20,12 @@ const color::ModelChoice& LearnedColors::learn(FieldColor color, std::span<const
     std::sample(samples.begin(), samples.end(), std::back_inserter(subsample), options_.max_samples, rng);
     samples = subsample;
   }
-  choices_[color::label_of(color)] = color::choose_color_model(samples, options_.model_choice, rng);
+  color::ModelChoice choice = color::choose_color_model(samples, options_.model_choice, rng);
+  if (auto* gaussian = std::get_if<color::GaussianModel>(&choice.model)) {
+    const Eigen::Vector3d from_black = gaussian->mean - Eigen::Vector3d(0, 128, 128);
+    gaussian->covariance += options_.shading_sd_share * options_.shading_sd_share * from_black * from_black.transpose();
+  }
+  choices_[color::label_of(color)] = std::move(choice);
 
   std::vector<color::LabelledModel> models;
   for (std::size_t label = 0; label < choices_.size(); ++label)

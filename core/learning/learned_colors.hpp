@@ -19,6 +19,10 @@ using color::FieldColor;
 
 struct FitOptions {
   std::size_t max_samples = 4000;  // a larger sample is subsampled uniformly (the bootstrap's cost grows with it)
+  // One pose sees a surface under one light geometry; from elsewhere it is lit more or less (shading scales
+  // RGB, so in YCbCr it moves along the line from black (0, 128, 128) through the mean). A Gaussian gets this
+  // share of its mean's distance from black as extra sd along that line, so the map generalises across views.
+  double shading_sd_share = 0.15;
   color::ModelChoiceOptions model_choice;
   color::ColorMapOptions map;
 };
@@ -28,7 +32,8 @@ class LearnedColors {
  public:
   explicit LearnedColors(const FitOptions& options = {});
 
-  // Fits `color`'s model on the samples (>= 2), replacing any earlier one, and rebuilds the map.
+  // Fits `color`'s model on the samples (>= 2) with the shading prior, replacing any earlier one, and rebuilds
+  // the map.
   // Randomness (subsampling, bootstrap resamples) only from `rng`.
   const color::ModelChoice& learn(FieldColor color, std::span<const cv::Vec3b> samples, std::mt19937_64& rng);
 

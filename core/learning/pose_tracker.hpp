@@ -24,11 +24,12 @@ class PoseTracker {
 };
 
 // How fast odometry's error grows (one sigma): for legs that slip, a share of the distance walked and turned.
+// The defaults are an ERS-7 walk's (slip of 6% of the distance, 8% of the turn, drift of 3.4° a metre).
 struct DeadReckoningOptions {
-  double position_sd_per_mm = 0.08;
-  double position_sd_per_rad = 20;
-  double heading_sd_per_rad = 0.10;
-  double heading_sd_per_mm = 0.00008;  // heading drift: ≈ 4.6° per metre
+  double position_sd_per_mm = 0.06;
+  double position_sd_per_rad = 10;
+  double heading_sd_per_rad = 0.08;
+  double heading_sd_per_mm = 0.00006;
 };
 
 // Integrates odometry; ignores frames. The sd grows linearly with the distance walked and turned: a walk's slip

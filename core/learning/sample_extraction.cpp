@@ -15,6 +15,7 @@
 #include "core/learning/internal/anchor.hpp"
 #include "core/learning/internal/known_colors.hpp"
 #include "core/learning/internal/sample_spread.hpp"
+#include "core/learning/internal/view_registration.hpp"
 
 namespace autocolor::learning {
 
@@ -106,10 +107,10 @@ std::vector<Eigen::Vector3d> probe_points(const Context& context, const cv::Mat1
   return points;
 }
 
-// How far (pixels, per image axis) the points move at most when the body is off by one sigma of the
-// uncertainty: every direction of position error (8) with heading off by -sigma, 0, +sigma.
-cv::Point2d pixel_shift(const Context& context, const std::vector<Eigen::Vector3d>& points) {
-  const PoseUncertainty& sigma = context.view.uncertainty;
+// How far (pixels, per image axis) the points move at most when the body is off by one sigma: every direction
+// of position error (8) with heading off by -sigma, 0, +sigma.
+cv::Point2d pixel_shift(const Context& context, const std::vector<Eigen::Vector3d>& points,
+                        const PoseUncertainty& sigma) {
   cv::Point2d shift(0, 0);
   if (sigma.position_mm == 0 && sigma.heading_rad == 0) return shift;
   for (int direction = 0; direction < 8; ++direction) {
@@ -150,6 +151,29 @@ std::optional<internal::Registration> anchor_region(const Context& context, cons
   return std::nullopt;
 }
 
+// The shift aligning the predicted known-color surfaces near `region` with the frame's classification, when
+// the pose is uncertain and something is known.
+std::optional<cv::Point> register_view(const Context& context, const cv::Mat1b& region) {
+  const PoseUncertainty& sigma = context.view.uncertainty;
+  if (context.classified.empty() || (sigma.position_mm == 0 && sigma.heading_rad == 0)) return std::nullopt;
+  // Both images as classes: a known field color's label, or 255.
+  cv::Mat1b predicted_class(1, 256, static_cast<std::uint8_t>(255)), observed_class(1, 256, static_cast<std::uint8_t>(255));
+  for (std::size_t c = 0; c < color::kFieldColorCount; ++c)
+    if (context.known[c]) {
+      predicted_class(0, static_cast<int>(c)) = static_cast<std::uint8_t>(c);
+      observed_class(0, *context.known[c]) = static_cast<std::uint8_t>(c);
+    }
+  cv::Mat1b predicted, observed;
+  cv::LUT(context.predicted.labels, predicted_class, predicted);
+  cv::LUT(context.classified, observed_class, observed);
+  const cv::Point2d reach = pixel_shift(context, probe_points(context, region), sigma);
+  const internal::ViewRegistrationOptions options{
+      std::clamp(static_cast<int>(std::ceil(2 * reach.x)), 2, context.options.max_registration_shift_px),
+      std::clamp(static_cast<int>(std::ceil(2 * reach.y)), 2, context.options.max_registration_shift_px / 2), 24, 0.02,
+      0.1};
+  return internal::register_view(predicted, observed, cv::boundingRect(region), options);
+}
+
 ExtractionResult sample_surface(const Context& context, const Surface& surface) {
   const ExtractionOptions& options = context.options;
   ExtractionResult result;
@@ -184,7 +208,15 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
     result.anchor_shift = registration->shift({box.x + 0.5 * box.width, box.y + 0.5 * box.height});
     region = internal::apply_registration(region, *registration);
   } else {
-    const cv::Point2d shift = pixel_shift(context, probe_points(context, region));
+    PoseUncertainty residual = context.view.uncertainty;
+    if (const auto shift = register_view(context, region); shift) {
+      // The shift took out the heading error; the position error's parallax remains.
+      result.view_registered = true;
+      result.anchor_shift = {static_cast<double>(shift->x), static_cast<double>(shift->y)};
+      region = internal::apply_registration(region, {{1, static_cast<double>(shift->x)}, {1, static_cast<double>(shift->y)}});
+      residual.heading_rad = 0;
+    }
+    const cv::Point2d shift = pixel_shift(context, probe_points(context, region), residual);
     auto margin = [&options](double pixels) {
       return options.margin_px + static_cast<int>(std::ceil(options.uncertainty_sigmas * pixels - 1e-9));
     };
@@ -222,7 +254,7 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
     for (int u = 0; u < region.cols; ++u)
       if (region(v, u)) samples.push_back(context.frame(v, u));
   std::ostringstream message;
-  message << name << (result.anchored ? " (anchored)" : "") << ": " << samples.size() << " of "
+  message << name << (result.anchored ? " (anchored)" : result.view_registered ? " (registered)" : "") << ": " << samples.size() << " of "
           << result.predicted_pixels << " predicted pixels after a " << margin_x << "x" << margin_y << " px margin";
   if (samples.size() < options.min_pixels) {
     result.rejection = Rejection::TooFewPixels;

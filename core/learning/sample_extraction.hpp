@@ -1,7 +1,8 @@
 #pragma once
 // Learning a color at a pose, the sampling half: the pixels the structure says show the target color, from the
-// believed pose, shrunk by a margin for pose error, corrected by an already-known band of the same object when
-// there is one, cleared of pixels already classified as another known color; or why there are none to take.
+// believed pose, corrected by an already-known band of the same object when there is one (else by the known
+// colors around it), shrunk by a margin for the pose error left, cleared of pixels already classified as another
+// known color; or why there are none to take.
 
 #include <cstddef>
 #include <string>
@@ -48,11 +49,12 @@ struct ExtractionOptions {
   int max_margin_px = 48;          // a pose needing more is too uncertain: TooFewPixels
   int anchored_margin_px = 2;      // erosion after a known band of the same object fixed the registration
   int anchor_search_px = 40;       // how far from its prediction a known band's blob may be found
+  int max_registration_shift_px = 80;  // how far the view registration by known colors searches (x; y half)
   int min_anchor_pixels = 12;      // a known band smaller than this in the image anchors nothing
   double min_anchor_scale = 0.6, max_anchor_scale = 1.6;  // observed / predicted size of the anchor blob
   std::size_t min_pixels = 30;     // fewer samples than this: TooFewPixels
   double max_occluded_share = 0.35;  // of an object part's own silhouette hidden by others: Occluded
-  double max_chroma_sd = 12;       // robust (MAD) standard deviation of Cb or Cr, levels: TooSpread above
+  double max_chroma_sd = 24;       // robust (MAD) standard deviation of Cb or Cr, levels: TooSpread above
   double outlier_sds = 4;          // samples this many robust sds from the median are dropped as outliers
   double max_outlier_share = 0.25;  // more outliers than this share: TooSpread
 
@@ -67,7 +69,8 @@ struct ExtractionResult {
   cv::Mat1b mask;                       // where they were taken (255), image-sized; empty when not in view
   Surface surface;                      // the surface sampled (or the one that was rejected)
   bool anchored = false;                // a known band of the same object registered the region
-  cv::Point2d anchor_shift{0, 0};       // pixels the anchor moved the predicted region by
+  bool view_registered = false;         // else the known colors around it did (carpet, lines, known objects)
+  cv::Point2d anchor_shift{0, 0};       // pixels either moved the predicted region by
   int margin_x_px = 0, margin_y_px = 0;  // the erosion used
   double occluded_share = 0;            // of the part's silhouette hidden by other objects
   std::size_t predicted_pixels = 0;     // visible predicted region before the margin

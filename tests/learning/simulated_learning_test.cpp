@@ -41,14 +41,6 @@ std::vector<world::CameraPose> looking_poses(const world::FieldStructure& field,
   return poses;
 }
 
-double iou(const cv::Mat1b& a, const cv::Mat1b& b) {
-  cv::Mat1b both, either;
-  cv::bitwise_and(a, b, both);
-  cv::bitwise_or(a, b, either);
-  const int union_pixels = cv::countNonZero(either);
-  return union_pixels == 0 ? 1.0 : static_cast<double>(cv::countNonZero(both)) / union_pixels;
-}
-
 TEST(SimulatedLearning, ProjectionMatchesTheSimulatorsGroundTruth) {
   // Both cast pixel-centre rays through the same camera model against the same solids; they differ only at
   // silhouette edges (single precision in the simulator) and where a line meets the carpet's edge.
@@ -108,6 +100,9 @@ TEST(SimulatedLearning, ASessionOnTheDefaultFieldLearnsTheFiveColorsWith90Percen
   EXPECT_LT(result.robot_seconds, 180);                  // DESIGN §6: at most 3 minutes of robot time
   std::cout << "robot seconds " << result.robot_seconds << ", frames " << result.frames << ", histograms "
             << result.illumination_histograms.size() << "\n";
+  std::cout << "true pose at the end " << robot.true_pose().x << " " << robot.true_pose().y << " "
+            << world::rad_to_deg(robot.true_pose().theta) << ", believed " << result.believed_pose.x << " "
+            << result.believed_pose.y << " " << world::rad_to_deg(result.believed_pose.theta) << "\n";
   for (const StepOutcome& step : result.steps)
     std::cout << color::name_of(step.color) << ": " << step.message << " [" << step.model << ", "
               << step.frames_accepted << "/" << step.frames_looked << " frames, sd " << step.uncertainty.position_mm
