@@ -107,7 +107,7 @@ void run_train(const TrainArguments& arguments) {
   const auto held_out_count = static_cast<std::size_t>(arguments.held_out_share * phase.moves.size());
   const std::vector<planning::MoveSample> held_out(phase.moves.end() - static_cast<std::ptrdiff_t>(held_out_count),
                                                    phase.moves.end());
-  phase.moves.resize(phase.moves.size() - held_out_count);
+  phase.moves.erase(phase.moves.end() - static_cast<std::ptrdiff_t>(held_out_count), phase.moves.end());
   const auto train_start = Clock::now();
   const planning::MotionErrorModel mem = planning::MotionErrorModel::train(phase.moves);
   const double train_ms = milliseconds_since(train_start);
