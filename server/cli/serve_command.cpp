@@ -12,6 +12,7 @@
 
 #include "db/store.hpp"
 #include "robot/scenario/scenario.hpp"
+#include "server/daemon/baseline.hpp"
 #include "server/daemon/daemon.hpp"
 #include "server/daemon/resource_paths.hpp"
 #include "server/daemon/simulated_source.hpp"
