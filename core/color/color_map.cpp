@@ -2,7 +2,6 @@
 
 #include <cstring>
 #include <stdexcept>
-#include <string_view>
 
 #ifdef __BMI2__
 #include <immintrin.h>

@@ -1,6 +1,7 @@
 #include "core/color/internal/table_builder.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <thread>
 
