@@ -1,5 +1,4 @@
-# The robot interface (header-only for now); the agent loop joins it here.
-add_library(autocolor_agent INTERFACE)
-add_library(autocolor::agent ALIAS autocolor_agent)
-target_include_directories(autocolor_agent INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(autocolor_agent INTERFACE autocolor::world autocolor::color)
+# The agent: the robot interface, the per-frame localizing robot and walking to field targets on top of it.
+autocolor_library(agent
+  SOURCES head_scan.cpp localizing_robot.cpp navigation.cpp
+  PUBLIC autocolor::world autocolor::color autocolor::vision autocolor::localization)

@@ -1,0 +1,181 @@
+#include "core/agent/navigation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "core/agent/localizing_robot.hpp"
+#include "tests/support/pose_matchers.hpp"
+
+namespace autocolor::agent {
+namespace {
+
+using test::PoseNear;
+
+// Legs that walk straight to the commanded relative target at a fixed speed, turning on the way, and report
+// their true motion as odometry; `executed_share` < 1 makes them stop early (each walk covers only that share
+// of the commanded motion), so only re-planning from the estimate gets the robot there. No camera content: the
+// tests localize without a color map (odometry only), so the estimate is dead reckoning from the true motion.
+class ScriptedLegs final : public Robot {
+ public:
+  explicit ScriptedLegs(const world::Pose2D& start, double executed_share = 1.0, bool legs_work = true)
+      : pose_(start), executed_share_(executed_share), legs_work_(legs_work) {}
+
+  RobotDescription describe() const override { return {"scripted", {}, true, std::nullopt}; }
+  double now() const override { return time_s_; }
+  std::optional<CameraFrame> next_frame() override {
+    if (frames_ > 0) advance();
+    time_s_ = static_cast<double>(frames_) * kFramePeriod;
+    return CameraFrame{image_, time_s_, head_, frames_++};
+  }
+  world::Pose2D take_odometry() override { return std::exchange(odometry_, world::Pose2D{}); }
+  void walk(const WalkCommand& command) override {
+    ++walks_;
+    if (!legs_work_) return;
+    target_ = command.relative_target;
+    target_.x *= executed_share_, target_.y *= executed_share_, target_.theta *= executed_share_;
+    walked_ = {};
+    walking_ = true;
+  }
+  void stop_walking() override { walking_ = false; }
+  bool is_walking() const override { return walking_; }
+  void set_head(const world::HeadAngles& head) override {
+    head_ = head;
+    min_pan_ = std::min(min_pan_, head.pan);
+    max_pan_ = std::max(max_pan_, head.pan);
+  }
+
+  const world::Pose2D& pose() const { return pose_; }
+  int walks() const { return walks_; }
+  double min_pan() const { return min_pan_; }
+  double max_pan() const { return max_pan_; }
+
+ private:
+  static constexpr double kFramePeriod = 1.0 / 30, kSpeed = 200 * kFramePeriod, kTurn = 1.0 * kFramePeriod;
+
+  void advance() {
+    if (!walking_) return;
+    const world::Pose2D remaining = world::between(target_, walked_);
+    const double distance = std::hypot(remaining.x, remaining.y);
+    const double move_share = distance > kSpeed ? kSpeed / distance : 1.0;
+    const double turn_share = std::abs(remaining.theta) > kTurn ? kTurn / std::abs(remaining.theta) : 1.0;
+    const world::Pose2D step{remaining.x * move_share, remaining.y * move_share, remaining.theta * turn_share};
+    walked_ = world::compose(walked_, step);
+    pose_ = world::compose(pose_, step);
+    odometry_ = world::compose(odometry_, step);
+    const world::Pose2D left = world::between(target_, walked_);
+    if (std::hypot(left.x, left.y) < 0.5 && std::abs(left.theta) < 1e-3) walking_ = false;
+  }
+
+  world::Pose2D pose_, target_, walked_, odometry_;
+  double executed_share_;
+  bool legs_work_;
+  bool walking_ = false;
+  double time_s_ = 0;
+  std::uint64_t frames_ = 0;
+  int walks_ = 0;
+  world::HeadAngles head_;
+  double min_pan_ = 0, max_pan_ = 0;
+  color::YccImage image_ = color::YccImage(160, 208, cv::Vec3b(0, 128, 128));
+};
+
+LocalizingRobotOptions quiet_filter() {
+  LocalizingRobotOptions options;
+  options.start_sd = {1, 1, 0.001};
+  options.filter.motion.translation_floor_mm = 0.5;  // particles follow the odometry closely
+  options.filter.motion.rotation_floor_rad = 0.0005;
+  return options;
+}
+
+TEST(WalkTo, ReachesAnAbsoluteTargetWithOnePlanWhenTheLegsDoWhatTheyAreTold) {
+  const world::Pose2D start{-1000, 500, 0.3}, target{800, -400, -1.9};
+  ScriptedLegs legs(start);
+  LocalizingRobot robot(legs, world::FieldStructure{}, quiet_filter());
+  std::mt19937_64 rng(3);
+  robot.start_at(start, rng);
+  NavigationOptions options;
+  options.replan_period_s = 1000;  // only re-plan when the legs stop
+  const WalkResult result = walk_to(robot, target, nullptr, options, rng);
+  EXPECT_EQ(result.outcome, WalkOutcome::Arrived);
+  EXPECT_EQ(result.plans, 1u);
+  EXPECT_THAT(legs.pose(), PoseNear(target, options.arrival_distance_mm, options.arrival_angle_rad));
+  EXPECT_THAT(result.believed_pose, PoseNear(legs.pose(), 10, 0.01));
+  // 2 m at 200 mm/s: about 10 s of robot time.
+  const double distance = std::hypot(target.x - start.x, target.y - start.y);
+  EXPECT_NEAR(result.finished_s - result.started_s, distance / 200.0, 0.5);
+  // The head swept the whole scan while walking.
+  EXPECT_NEAR(legs.max_pan(), options.scan.amplitude_rad, 0.05);
+  EXPECT_NEAR(legs.min_pan(), -options.scan.amplitude_rad, 0.05);
+}
+
+TEST(WalkTo, RePlansFromTheEstimateUntilThereWhenEachWalkFallsShort) {
+  const world::Pose2D start{0, 0, 0}, target{1500, 600, 1.0};
+  ScriptedLegs legs(start, /*executed_share=*/0.5);
+  LocalizingRobot robot(legs, world::FieldStructure{}, quiet_filter());
+  std::mt19937_64 rng(4);
+  robot.start_at(start, rng);
+  const NavigationOptions options;
+  const WalkResult result = walk_to(robot, target, nullptr, options, rng);
+  EXPECT_EQ(result.outcome, WalkOutcome::Arrived);
+  // Each plan covers half of what is left: 1616 mm → 40 mm takes at least log2(1616 / 40) ≈ 5.3 plans.
+  EXPECT_GE(result.plans, 6u);
+  EXPECT_THAT(legs.pose(), PoseNear(target, options.arrival_distance_mm + 10, options.arrival_angle_rad + 0.01));
+}
+
+TEST(WalkTo, StopsWhenTheTimeRunsOutByTheRobotsClock) {
+  ScriptedLegs legs({0, 0, 0}, 1.0, /*legs_work=*/false);
+  LocalizingRobot robot(legs, world::FieldStructure{}, quiet_filter());
+  std::mt19937_64 rng(5);
+  robot.start_at({0, 0, 0}, rng);
+  NavigationOptions options;
+  options.max_walk_s = 4;
+  const WalkResult result = walk_to(robot, {1000, 0, 0}, nullptr, options, rng);
+  EXPECT_EQ(result.outcome, WalkOutcome::TimedOut);
+  EXPECT_NEAR(result.finished_s - result.started_s, 4.0, 1.0 / 30 + 1e-9);
+  EXPECT_FALSE(legs.is_walking());
+  EXPECT_GE(legs.walks(), 4);  // re-planned every second while nothing happened
+}
+
+TEST(WalkTo, RefusesInvalidOptions) {
+  ScriptedLegs legs({0, 0, 0});
+  LocalizingRobot robot(legs, world::FieldStructure{});
+  std::mt19937_64 rng(6);
+  NavigationOptions options;
+  options.replan_period_s = 0;
+  EXPECT_THROW(walk_to(robot, {}, nullptr, options, rng), std::invalid_argument);
+}
+
+TEST(StandAndScan, StandsForTheDurationOfRobotTimeSweepingTheHead) {
+  ScriptedLegs legs({0, 0, 0});
+  LocalizingRobot robot(legs, world::FieldStructure{}, quiet_filter());
+  std::mt19937_64 rng(7);
+  robot.start_at({0, 0, 0}, rng);
+  legs.walk(WalkCommand::relative({500, 0, 0}));
+  const HeadScan scan;
+  const WalkResult result = stand_and_scan(robot, scan.period_s, nullptr, scan, rng);
+  EXPECT_FALSE(legs.is_walking());
+  // The frame at the start plus one a 30th of a second until the duration is over.
+  EXPECT_NEAR(static_cast<double>(result.frames), 30 * scan.period_s + 1, 1.0);
+  EXPECT_THAT(legs.pose(), PoseNear(world::Pose2D{0, 0, 0}, 1e-9, 1e-9));
+  EXPECT_NEAR(legs.max_pan(), scan.amplitude_rad, 0.05);
+  EXPECT_NEAR(legs.min_pan(), -scan.amplitude_rad, 0.05);
+}
+
+TEST(LocalizingRobot, StartDropsOdometryTakenBeforeIt) {
+  ScriptedLegs legs({0, 0, 0});
+  LocalizingRobot robot(legs, world::FieldStructure{}, quiet_filter());
+  std::mt19937_64 rng(8);
+  legs.walk(WalkCommand::relative({300, 0, 0}));
+  for (int i = 0; i < 60; ++i) legs.next_frame();  // the legs walk 300 mm before the start
+  robot.start_at(legs.pose(), rng);
+  const LocalizedFrame* step = robot.step(nullptr, rng);
+  ASSERT_NE(step, nullptr);
+  EXPECT_EQ(step->objects, nullptr);
+  EXPECT_TRUE(step->observations.empty());
+  EXPECT_THAT(step->estimate.mean, PoseNear(legs.pose(), 5, 0.01));
+}
+
+}  // namespace
+}  // namespace autocolor::agent
