@@ -6,7 +6,9 @@ add_library(autocolor_options INTERFACE)
 add_library(autocolor::options ALIAS autocolor_options)
 target_compile_options(autocolor_options INTERFACE -Wall -Wextra -Wshadow -Wnon-virtual-dtor -Wpedantic)
 if(AUTOCOLOR_NATIVE)
-  target_compile_options(autocolor_options INTERFACE -march=native)
+  # GCC 12.2 with AVX-512 (-march=native on a Zen 4 host) miscompiles 512-bit SLP-vectorised constant stores:
+  # std::vector<double>{0.5, 0.5, 0, 0, 0, 0, 0, 0} comes out as eight 0.5. 256-bit vectors avoid it.
+  target_compile_options(autocolor_options INTERFACE -march=native $<$<CXX_COMPILER_ID:GNU>:-mprefer-vector-width=256>)
 endif()
 if(AUTOCOLOR_SANITIZE)
   if(CMAKE_BUILD_TYPE STREQUAL "Release")
