@@ -48,22 +48,24 @@ void create(const world::CameraIntrinsics& intrinsics, SurfaceImage& out) {
 
 template <typename Solid>
 void SceneRenderer::draw(const Solid& solid, const world::CameraPose& camera, const PixelRays& rays, SurfaceImage& out) {
-  // The pixels the solid's bounding box covers; all of them when a corner lies behind the camera.
+  // The pixels the solid's bounding box covers; none when it lies wholly behind the camera, all of them when it
+  // straddles the camera's plane.
   int left = 0, top = 0, right = intrinsics_.width, bottom = intrinsics_.height;
   const Eigen::Matrix3f camera_from_field = camera.field_from_camera.transpose().cast<float>();
   float min_u = 1e30f, max_u = -1e30f, min_v = 1e30f, max_v = -1e30f;
-  bool all_in_front = true;
+  int behind = 0;
   for (const Eigen::Vector3f& corner : scene_.bounding_corners(solid)) {
     const Eigen::Vector3f c = camera_from_field * (corner - rays.origin);
     if (c.z() <= 1.0f) {
-      all_in_front = false;
-      break;
+      ++behind;
+      continue;
     }
     const float u = static_cast<float>(intrinsics_.cx() + intrinsics_.fx() * c.x() / c.z());
     const float v = static_cast<float>(intrinsics_.cy() + intrinsics_.fy() * c.y() / c.z());
     min_u = std::min(min_u, u), max_u = std::max(max_u, u), min_v = std::min(min_v, v), max_v = std::max(max_v, v);
   }
-  if (all_in_front) {
+  if (behind == 8) return;
+  if (behind == 0) {
     if (max_u < 0 || max_v < 0 || min_u > static_cast<float>(intrinsics_.width) || min_v > static_cast<float>(intrinsics_.height))
       return;
     left = std::max(0, static_cast<int>(std::floor(min_u)) - 1);
@@ -94,10 +96,15 @@ void SceneRenderer::render(const world::CameraPose& camera, SurfaceImage& out) {
   rays.forward = r.col(2);
   for (int row = 0; row < intrinsics_.height; ++row) {
     float* depth = depth_.ptr<float>(row);
+    std::uint8_t* material = out.material.ptr<std::uint8_t>(row);
+    std::uint8_t* id = out.object_id.ptr<std::uint8_t>(row);
+    float* shade = out.shade.ptr<float>(row);
     for (int col = 0; col < intrinsics_.width; ++col) {
       const SurfaceHit hit = scene_.trace_background(rays.at(col, row));
       depth[col] = hit.t;
-      write(hit, row, col, out);
+      material[col] = hit.material;
+      id[col] = hit.id;
+      shade[col] = hit.shade;
     }
   }
   for (const CylinderSolid& solid : scene_.cylinders()) draw(solid, camera, rays, out);

@@ -103,9 +103,23 @@ const GroundIndex::Cell* GroundIndex::cell_at(float x, float y) const {
 
 bool GroundIndex::on_line(float x, float y) const {
   const Cell* cell = cell_at(x, y);
-  if (cell == nullptr) return false;
+  return cell != nullptr && on_line_in(*cell, x, y);
+}
+
+float GroundIndex::shadow_factor(float x, float y) const {
+  const Cell* cell = cell_at(x, y);
+  return cell == nullptr ? 1.0f : shadow_factor_in(*cell, x, y);
+}
+
+GroundIndex::Paint GroundIndex::paint(float x, float y) const {
+  const Cell* cell = cell_at(x, y);
+  if (cell == nullptr) return {false, 1.0f};
+  return {on_line_in(*cell, x, y), shadow_factor_in(*cell, x, y)};
+}
+
+bool GroundIndex::on_line_in(const Cell& cell, float x, float y) const {
   const Eigen::Vector2f p(x, y);
-  for (std::uint32_t e = cell->first_line; e < cell->first_line + cell->line_count; ++e) {
+  for (std::uint32_t e = cell.first_line; e < cell.first_line + cell.line_count; ++e) {
     const std::uint32_t index = line_entries_[e];
     if (index < segments_.size()) {
       const Segment& s = segments_[index];
@@ -119,11 +133,9 @@ bool GroundIndex::on_line(float x, float y) const {
   return false;
 }
 
-float GroundIndex::shadow_factor(float x, float y) const {
-  const Cell* cell = cell_at(x, y);
-  if (cell == nullptr || cell->shadow_count == 0) return 1.0f;
+float GroundIndex::shadow_factor_in(const Cell& cell, float x, float y) const {
   float factor = 1.0f;
-  for (std::uint32_t e = cell->first_shadow; e < cell->first_shadow + cell->shadow_count; ++e) {
+  for (std::uint32_t e = cell.first_shadow; e < cell.first_shadow + cell.shadow_count; ++e) {
     const GroundShadow& s = shadows_[shadow_entries_[e]];
     const float d2 = (Eigen::Vector2f(x, y) - s.centre).squaredNorm();
     factor *= 1.0f - s.strength * std::exp(-d2 / (2.0f * s.sigma * s.sigma));
@@ -191,8 +203,8 @@ float Scene::shade(const Eigen::Vector3f& unit_normal) const {
   return ambient_share_ + direct_scale_ * std::max(0.0f, unit_normal.dot(light_direction_));
 }
 
-template <typename PaintTest>
-SurfaceHit Scene::trace_background_with(const Ray& ray, PaintTest on_line) const {
+template <typename PaintAt>
+SurfaceHit Scene::trace_background_with(const Ray& ray, PaintAt paint_at) const {
   const Eigen::Vector3f& o = ray.origin;
   const Eigen::Vector3f& d = ray.direction;
   const float wall_x = d.x() > 0 ? 0.5f * static_cast<float>(room_.length_mm) : -0.5f * static_cast<float>(room_.length_mm);
@@ -205,13 +217,14 @@ SurfaceHit Scene::trace_background_with(const Ray& ray, PaintTest on_line) const
   if (t_ground < t_wall) {
     const float x = o.x() + t_ground * d.x(), y = o.y() + t_ground * d.y();
     hit.t = t_ground;
-    hit.shade = ground_.shadow_factor(x, y);
+    const GroundIndex::Paint paint = paint_at(x, y);
+    hit.shade = paint.shadow_factor;
     const bool carpet = std::abs(x) <= 0.5f * static_cast<float>(field_.carpet_length_mm) &&
                         std::abs(y) <= 0.5f * static_cast<float>(field_.carpet_width_mm);
     if (!carpet) {
       hit.material = kFloorMaterial;
       hit.id = kBackgroundId;
-    } else if (on_line(x, y)) {
+    } else if (paint.on_line) {
       hit.material = material_of(color::FieldColor::White);
       hit.id = kLineId;
     } else {
@@ -235,11 +248,13 @@ SurfaceHit Scene::trace_background_with(const Ray& ray, PaintTest on_line) const
 }
 
 SurfaceHit Scene::trace_background(const Ray& ray) const {
-  return trace_background_with(ray, [this](float x, float y) { return ground_.on_line(x, y); });
+  return trace_background_with(ray, [this](float x, float y) { return ground_.paint(x, y); });
 }
 
 SurfaceHit Scene::trace_background_exact(const Ray& ray) const {
-  return trace_background_with(ray, [this](float x, float y) { return field_.on_line(Eigen::Vector2d(x, y)); });
+  return trace_background_with(ray, [this](float x, float y) {
+    return GroundIndex::Paint{field_.on_line(Eigen::Vector2d(x, y)), ground_.shadow_factor(x, y)};
+  });
 }
 
 bool Scene::intersect(const CylinderSolid& solid, const Ray& ray, SurfaceHit& hit) const {

@@ -67,6 +67,12 @@ class GroundIndex {
 
   bool on_line(float x, float y) const;
   float shadow_factor(float x, float y) const;
+  // Both from one cell lookup (the renderer's hot path).
+  struct Paint {
+    bool on_line;
+    float shadow_factor;
+  };
+  Paint paint(float x, float y) const;
 
  private:
   struct Segment {
@@ -81,6 +87,8 @@ class GroundIndex {
     std::uint32_t first_line = 0, line_count = 0, first_shadow = 0, shadow_count = 0;
   };
   const Cell* cell_at(float x, float y) const;
+  bool on_line_in(const Cell& cell, float x, float y) const;
+  float shadow_factor_in(const Cell& cell, float x, float y) const;
 
   float half_line_width_;
   float origin_x_, origin_y_, inverse_cell_;
@@ -122,8 +130,8 @@ class Scene {
 
  private:
   float shade(const Eigen::Vector3f& unit_normal) const;
-  template <typename PaintTest>
-  SurfaceHit trace_background_with(const Ray& ray, PaintTest on_line) const;
+  template <typename PaintAt>
+  SurfaceHit trace_background_with(const Ray& ray, PaintAt paint_at) const;
 
   world::FieldStructure field_;
   scenario::Room room_;

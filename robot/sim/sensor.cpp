@@ -118,8 +118,14 @@ void CameraSensor::expose(const SurfaceImage& surfaces, const std::vector<Materi
         const float corrected = std::clamp(balanced[c] + boost * (balanced[c] - luminance), 0.0f, 1.0f);
         encoded[c] = encode_[static_cast<std::size_t>(corrected * top_index + 0.5f)];
       }
-      const color::Ycc ycc = color::rgb_to_ycc({encoded[0], encoded[1], encoded[2]});
-      pixel[col] = {color::clamp_to_byte(ycc.y), color::clamp_to_byte(ycc.cb), color::clamp_to_byte(ycc.cr)};
+      // color::rgb_to_ycc's BT.601 full-range matrix, in float for speed.
+      const float r = encoded[0], g = encoded[1], b = encoded[2];
+      const float y = 0.299f * r + 0.587f * g + 0.114f * b;
+      const float cb = 128.5f - 0.168736f * r - 0.331264f * g + 0.5f * b;
+      const float cr = 128.5f + 0.5f * r - 0.418688f * g - 0.081312f * b;
+      pixel[col] = {static_cast<std::uint8_t>(std::clamp(y + 0.5f, 0.0f, 255.0f)),
+                    static_cast<std::uint8_t>(std::clamp(cb, 0.0f, 255.0f)),
+                    static_cast<std::uint8_t>(std::clamp(cr, 0.0f, 255.0f))};
     }
   }
 }
