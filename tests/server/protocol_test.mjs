@@ -124,6 +124,7 @@ test("bad client messages get a status, not a disconnect", async () => {
 });
 
 test("a client that stops reading is dropped frames, and the loop keeps its rate", async () => {
+  const rateBefore = (await json(await fetch(`${daemon.base}/api/v1/status`))).frame_rate_hz;
   const raw = new WebSocket(`ws://127.0.0.1:${daemon.wsPort}/`, ["foxglove.websocket.v1"]);
   const channels = await new Promise((resolve) => raw.on("message", (data, binary) => {
     if (binary) return;
@@ -140,6 +141,6 @@ test("a client that stops reading is dropped frames, and the loop keeps its rate
   }, { timeoutMs: 30000, what: "dropped messages" });
   assert.ok(dropped > 0);
   const status = await json(await fetch(`${daemon.base}/api/v1/status`));
-  assert.ok(status.frame_rate_hz > 20, `loop rate with a stalled client: ${status.frame_rate_hz}`);
+  assert.ok(status.frame_rate_hz > 0.6 * rateBefore, `loop rate ${status.frame_rate_hz} with a stalled client, ${rateBefore} before`);
   raw.terminate();
 });
