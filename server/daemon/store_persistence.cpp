@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "db/exchange.hpp"
+#include "server/daemon/baseline.hpp"
 
 namespace autocolor::daemon {
 namespace {
@@ -25,7 +26,7 @@ db::LearnedHow learned_how_from(const std::string& name) {
 
 std::string origin_of(const db::IlluminationSummary& summary) {
   switch (summary.learned.how) {
-    case db::LearnedHow::Labelled: return "map learned from simulator labels (stored)";
+    case db::LearnedHow::Labelled: return std::string(kBaselineOrigin) + " (stored)";
     case db::LearnedHow::Autonomous: return "map learned autonomously (stored)";
     case db::LearnedHow::Imported: return "imported map";
     case db::LearnedHow::MinorRevision: return "map revised after a minor change (stored)";
