@@ -1,0 +1,239 @@
+#include "core/agent/illumination_adapter.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+#include <type_traits>
+#include <variant>
+
+#include "core/illumination/model_merge.hpp"
+#include "core/illumination/rg_histogram.hpp"
+
+namespace autocolor::agent {
+
+using illumination::IlluminationAction;
+
+namespace {
+
+constexpr std::array<std::pair<AdaptMode, const char*>, 4> kModeNames = {
+    {{AdaptMode::None, "none"}, {AdaptMode::Minor, "minor"}, {AdaptMode::Major, "major"}, {AdaptMode::Both, "both"}}};
+
+std::string format(const char* pattern, auto... values) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, pattern, values...);
+  return buffer;
+}
+
+// Eq. 5 for the mean; the covariance as the options say.
+color::GaussianModel merge(const color::GaussianModel& old_model, const color::GaussianModel& new_model,
+                           GaussianMergeCovariance covariance) {
+  color::GaussianModel merged = illumination::merge_gaussian(old_model, new_model);
+  if (covariance == GaussianMergeCovariance::kMomentMatched) {
+    const Eigen::Vector3d shift = new_model.mean - old_model.mean;
+    merged.covariance = 0.5 * (old_model.covariance + new_model.covariance) + 0.25 * shift * shift.transpose();
+  }
+  return merged;
+}
+
+}  // namespace
+
+const char* adapt_mode_name(AdaptMode mode) {
+  for (const auto& [value, name] : kModeNames)
+    if (value == mode) return name;
+  return "?";
+}
+
+std::optional<AdaptMode> adapt_mode_from_name(std::string_view name) {
+  for (const auto& [value, mode_name] : kModeNames)
+    if (name == mode_name) return value;
+  return std::nullopt;
+}
+
+const char* adaptation_event_name(AdaptationEventKind kind) {
+  switch (kind) {
+    case AdaptationEventKind::kMinorUpdate: return "minor_update";
+    case AdaptationEventKind::kSwitch: return "switch";
+    case AdaptationEventKind::kNewIllumination: return "new_illumination";
+    case AdaptationEventKind::kLearned: return "learned";
+    case AdaptationEventKind::kLearningFailed: return "learning_failed";
+  }
+  return "?";
+}
+
+std::string IlluminationAdapterOptions::validation_error() const {
+  if (!(test_period_s > 0)) return "test_period_s must be > 0";
+  if (confirm_tests < 1) return "confirm_tests must be >= 1";
+  if (!(histogram_memory_samples > 0)) return "histogram_memory_samples must be > 0";
+  if (map_threads < 1) return "map_threads must be >= 1";
+  if (const std::string error = minor.validation_error(); !error.empty()) return "minor: " + error;
+  return {};
+}
+
+IlluminationAdapter::IlluminationAdapter(std::vector<KnownIllumination> known, std::size_t current,
+                                         const IlluminationAdapterOptions& options, IlluminationLearner* learner)
+    : options_(options),
+      learner_(learner),
+      known_(std::move(known)),
+      current_(current),
+      map_(known_.empty() || current >= known_.size() ? throw std::invalid_argument(
+                                                            "IlluminationAdapter: the current illumination must "
+                                                            "index the known ones")
+                                                      : known_[current].map),
+      detector_(options.minor),
+      next_test_s_(0) {
+  if (const std::string error = options_.validation_error(); !error.empty())
+    throw std::invalid_argument("IlluminationAdapterOptions: " + error);
+  events_.reserve(8);
+}
+
+AdaptationStep IlluminationAdapter::observe(const color::YccImage& frame, const color::LabelImage& labels,
+                                            const vision::FrameObjects& objects, double time_s) {
+  events_.clear();
+  map_changed_ = false;
+  tested_ = false;
+  if (adapts_minor(options_.mode)) {
+    // Copy: minor_update() consumes the detector's state the span refers to.
+    std::array<FieldColor, color::kFieldColorCount> changed{};
+    std::size_t count = 0;
+    for (FieldColor color : detector_.observe(frame, labels, objects)) changed[count++] = color;
+    for (std::size_t i = 0; i < count; ++i) minor_update(changed[i], frame, time_s);
+  }
+  if (adapts_major(options_.mode) && time_s >= next_test_s_) {
+    next_test_s_ = time_s + options_.test_period_s;
+    test_illumination(frame, time_s);
+  }
+  return {events_, tested_ ? &test_ : nullptr, map_changed_};
+}
+
+void IlluminationAdapter::minor_update(FieldColor color, const color::YccImage& frame, double time_s) {
+  const std::span<const cv::Vec3b> samples = detector_.samples(color);
+  std::vector<color::LabelledModel> models = map_.models();
+  const auto model = std::find_if(models.begin(), models.end(),
+                                  [&](const color::LabelledModel& m) { return m.label == color::label_of(color); });
+  if (model == models.end()) {  // a color the map has no model for cannot drift
+    detector_.consume(color);
+    return;
+  }
+  std::visit(
+      [&](auto& old_model) {
+        using Model = std::decay_t<decltype(old_model)>;
+        if constexpr (std::is_same_v<Model, color::GaussianModel>) {
+          old_model = merge(old_model, color::fit_gaussian(samples), options_.gaussian_covariance);
+        } else {
+          Model capped = old_model;
+          if (capped.sample_count > options_.histogram_memory_samples) {
+            const double scale = options_.histogram_memory_samples / capped.sample_count;
+            for (double& count : capped.counts) count *= scale;
+            capped.sample_count = options_.histogram_memory_samples;
+          }
+          old_model = illumination::merge_histogram(capped, color::fit_histogram(samples, capped.bins_per_channel));
+        }
+      },
+      model->model);
+  color::ColorMapOptions map_options;
+  map_options.bits_per_channel = map_.bits_per_channel();
+  map_options.likely_mass = map_.likely_mass();
+  map_options.threads = options_.map_threads;
+  map_ = color::ColorMap::build(map_.label_names(), std::move(models), map_options);
+  map_changed_ = true;
+
+  // Line 9: Ê starts as the current illumination's statistics and takes in the frames of each minor update.
+  if (!tracked_) tracked_ = known_[current_].statistics;
+  const illumination::RgPdf pdf = illumination::rg_histogram(frame).pdf();
+  if (!pdf.empty()) tracked_->add(pdf);
+
+  const ColorChangeState& state = detector_.state(color);
+  AdaptationEvent event;
+  event.kind = AdaptationEventKind::kMinorUpdate;
+  event.time_s = time_s;
+  event.from = event.to = current_;
+  event.color = color;
+  event.ratio_share = state.last_ratio_share;
+  event.samples = samples.size();
+  event.message = format("minor update of %s: %d of %d frames below threshold, %zu pixels merged",
+                         std::string(color::name_of(color)).c_str(), state.frames_below, state.frames_in_window,
+                         samples.size());
+  events_.push_back(std::move(event));
+  ++minor_updates_;
+  detector_.consume(color);
+}
+
+void IlluminationAdapter::adopt(std::size_t index) {
+  current_ = index;
+  map_ = known_[index].map;
+  tracked_.reset();
+  detector_.reset();
+  map_changed_ = true;
+}
+
+void IlluminationAdapter::test_illumination(const color::YccImage& frame, double time_s) {
+  const illumination::RgPdf pdf = illumination::rg_histogram(frame).pdf();
+  std::vector<illumination::RangeTest> tests;
+  tests.reserve(known_.size());
+  for (const KnownIllumination& known : known_) tests.push_back(known.statistics.test(pdf));
+  std::optional<illumination::RangeTest> tracked_test;
+  if (tracked_) tracked_test = tracked_->test(pdf);
+
+  tested_ = true;
+  test_.time_s = time_s;
+  test_.current = current_;
+  test_.decision = illumination::decide_illumination(std::move(tests), current_, tracked_test);
+  test_.acted = false;
+  const IlluminationAction action = test_.decision.action;
+  if (action == IlluminationAction::kStay || action == IlluminationAction::kStayWithTracked) {
+    // Within range of the current light (or Ê): the map in use, minor revisions included, stays.
+    pending_.reset();
+    pending_count_ = 0;
+    test_.agreeing_tests = 0;
+    reported_unlearned_ = false;
+    return;
+  }
+  const std::pair proposal{action, test_.decision.illumination};
+  pending_count_ = pending_ == proposal ? pending_count_ + 1 : 1;
+  pending_ = proposal;
+  test_.agreeing_tests = pending_count_;
+  if (pending_count_ < options_.confirm_tests) return;
+  pending_.reset();
+  pending_count_ = 0;
+  test_.acted = true;
+
+  const std::size_t from = current_;
+  AdaptationEvent event;
+  event.time_s = time_s;
+  event.from = from;
+  if (action == IlluminationAction::kSwitch) {
+    adopt(test_.decision.illumination);
+    event.kind = AdaptationEventKind::kSwitch;
+    event.to = current_;
+    event.message = format("switched from '%s' to '%s' (dAvg %.4f within its bound %.4f)", known_[from].name.c_str(),
+                           known_[current_].name.c_str(), test_.decision.known[current_].average_distance,
+                           test_.decision.known[current_].upper_bound);
+    events_.push_back(std::move(event));
+    return;
+  }
+  if (reported_unlearned_) return;  // already tried since the light last matched
+  event.kind = AdaptationEventKind::kNewIllumination;
+  event.to = from;
+  event.message = format("the light matches no known illumination (dAvg %.4f > bound %.4f of '%s')",
+                         test_.decision.known[from].average_distance, test_.decision.known[from].upper_bound,
+                         known_[from].name.c_str());
+  events_.push_back(event);
+  std::optional<KnownIllumination> learned =
+      learner_ ? learner_->learn_new_illumination(time_s, known_.size()) : std::nullopt;
+  if (!learned) {
+    reported_unlearned_ = true;
+    event.kind = AdaptationEventKind::kLearningFailed;
+    event.message = learner_ ? "learning the new illumination failed; the map in use stays"
+                             : "no learner: the new illumination is not learned; the map in use stays";
+    events_.push_back(std::move(event));
+    return;
+  }
+  known_.push_back(std::move(*learned));
+  adopt(known_.size() - 1);
+  event.kind = AdaptationEventKind::kLearned;
+  event.to = current_;
+  event.message = format("learned illumination '%s' (%zu known)", known_.back().name.c_str(), known_.size());
+  events_.push_back(std::move(event));
+}
+
+}  // namespace autocolor::agent

@@ -1,0 +1,155 @@
+#pragma once
+// Algorithm 1 of the paper (lines 5–33) over the frames the agent segments: minor changes merge new pixels
+// into the colors' models and revise the tracked illumination Ê; every 0.5 s of robot time the frame's (r, g)
+// histogram decides whether to stay, switch to another known illumination's map, or learn a new one.
+// Pure: time comes with each frame; events are returned for the daemon to stream and store.
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/agent/minor_change.hpp"
+#include "core/color/color_map.hpp"
+#include "core/illumination/illumination_decision.hpp"
+#include "core/illumination/illumination_model.hpp"
+#include "core/vision/objects.hpp"
+
+namespace autocolor::agent {
+
+// Which half of Algorithm 1 runs (Adapt_X implies Detect_X): for ablations, `--adapt none|minor|major|both`.
+enum class AdaptMode { None, Minor, Major, Both };
+
+const char* adapt_mode_name(AdaptMode mode);
+std::optional<AdaptMode> adapt_mode_from_name(std::string_view name);
+inline bool adapts_minor(AdaptMode mode) { return mode == AdaptMode::Minor || mode == AdaptMode::Both; }
+inline bool adapts_major(AdaptMode mode) { return mode == AdaptMode::Major || mode == AdaptMode::Both; }
+
+// One illumination the robot knows: its color map and its image statistics (Algorithm 1's Require line).
+struct KnownIllumination {
+  std::string name;
+  color::ColorMap map;
+  illumination::IlluminationModel statistics;
+};
+
+// How eq. 5 is used for the merged Gaussian's covariance.
+enum class GaussianMergeCovariance {
+  // The paper's Σ = (I − K) Σold: the uncertainty of the mean, which shrinks below both inputs at every merge,
+  // so after a few updates the color occupies a sliver of color space (docs/illumination.md).
+  kEquation5,
+  // The mean from eq. 5, the covariance of the equal mixture of both Gaussians (their pixel spread plus half the
+  // mean shift each way): the color keeps its extent while its centre follows the light (the default).
+  kMomentMatched,
+};
+
+struct IlluminationAdapterOptions {
+  AdaptMode mode = AdaptMode::Both;
+  double test_period_s = 0.5;  // time_th of Algorithm 1
+  // A switch or a new illumination is acted on only after this many consecutive tests agree (the paper's
+  // "additional time being used to ensure that a change in illumination did occur").
+  int confirm_tests = 2;
+  MinorChangeOptions minor;
+  GaussianMergeCovariance gaussian_covariance = GaussianMergeCovariance::kMomentMatched;
+  // Before an eq.-6 merge the old histogram's sample count is capped at this, so new light keeps a say after
+  // many updates (weights n / (n_old + n_new)).
+  double histogram_memory_samples = 4000;
+  int map_threads = 1;  // threads rebuilding the map on a minor update
+
+  std::string validation_error() const;  // empty when valid
+};
+
+enum class AdaptationEventKind {
+  kMinorUpdate,        // a color's model merged with new pixels, map rebuilt, Ê revised
+  kSwitch,             // another known illumination's map is in use
+  kNewIllumination,    // confirmed: the light matches no known illumination
+  kLearned,            // a new illumination was learned and is in use
+  kLearningFailed,     // the learner could not learn it (or there is none); the map in use stays
+};
+
+const char* adaptation_event_name(AdaptationEventKind kind);
+
+struct AdaptationEvent {
+  AdaptationEventKind kind = AdaptationEventKind::kMinorUpdate;
+  double time_s = 0;
+  std::size_t from = 0, to = 0;      // illumination indices (the current one before and after)
+  FieldColor color = FieldColor::Green;  // kMinorUpdate: the color
+  double ratio_share = 0;            // kMinorUpdate: its last eq.-4 ratio over the reference
+  std::size_t samples = 0;           // kMinorUpdate: pixels merged
+  std::string message;               // one line for people
+};
+
+// One 0.5 s test, for the daemon's trace: dAvg and bound against every known illumination and Ê.
+struct IlluminationTestRecord {
+  double time_s = 0;
+  std::size_t current = 0;  // before the decision
+  illumination::IlluminationDecision decision;
+  int agreeing_tests = 0;   // consecutive tests proposing this same change (0 for a stay)
+  bool acted = false;       // the change was confirmed and carried out
+};
+
+// What one frame did. Refers to the adapter's buffers, valid until its next observe().
+struct AdaptationStep {
+  std::span<const AdaptationEvent> events;
+  const IlluminationTestRecord* test = nullptr;  // when this frame was tested
+  bool map_changed = false;                      // map() is another table than before this frame
+};
+
+// Learns the colors and the statistics of a new illumination (Algorithm 1 lines 26–27): the planned
+// learning session drives the robot and returns what it learned. Called from observe(), on the robot's time.
+class IlluminationLearner {
+ public:
+  virtual ~IlluminationLearner() = default;
+  // nullopt when learning failed; `index` is the number the new illumination will get.
+  virtual std::optional<KnownIllumination> learn_new_illumination(double time_s, std::size_t index) = 0;
+};
+
+// Not thread-safe. The map() reference stays valid (same object) for the adapter's life; its contents change
+// only inside observe() (so a pointer to it can be handed to a loop that segments with it).
+class IlluminationAdapter {
+ public:
+  // `current` indexes `known`; `learner` may be null (a new light is then reported, not learned) and must
+  // outlive the adapter. Throws std::invalid_argument for invalid options, an empty `known`, a bad index.
+  IlluminationAdapter(std::vector<KnownIllumination> known, std::size_t current,
+                      const IlluminationAdapterOptions& options = {}, IlluminationLearner* learner = nullptr);
+
+  // After the frame at `time_s` was segmented with map() into `labels` and its objects recognised.
+  AdaptationStep observe(const color::YccImage& frame, const color::LabelImage& labels,
+                         const vision::FrameObjects& objects, double time_s);
+
+  const color::ColorMap& map() const { return map_; }
+  std::span<const KnownIllumination> known() const { return known_; }
+  std::size_t current() const { return current_; }
+  // Ê: present after a minor update, until another illumination is adopted.
+  const illumination::IlluminationModel* tracked() const { return tracked_ ? &*tracked_ : nullptr; }
+  const MinorChangeDetector& minor_detector() const { return detector_; }
+  const IlluminationAdapterOptions& options() const { return options_; }
+  std::size_t minor_updates() const { return minor_updates_; }
+
+ private:
+  void minor_update(FieldColor color, const color::YccImage& frame, double time_s);
+  void test_illumination(const color::YccImage& frame, double time_s);
+  void adopt(std::size_t index);
+
+  IlluminationAdapterOptions options_;
+  IlluminationLearner* learner_;
+  std::vector<KnownIllumination> known_;
+  std::size_t current_;
+  color::ColorMap map_;
+  std::optional<illumination::IlluminationModel> tracked_;
+  MinorChangeDetector detector_;
+  double next_test_s_;
+  bool tested_ = false;
+  IlluminationTestRecord test_;
+  // The change the last tests proposed and how many in a row did.
+  std::optional<std::pair<illumination::IlluminationAction, std::size_t>> pending_;
+  int pending_count_ = 0;
+  bool reported_unlearned_ = false;  // a failed learning is reported once until the light matches again
+  std::vector<AdaptationEvent> events_;
+  bool map_changed_ = false;
+  std::size_t minor_updates_ = 0;
+};
+
+}  // namespace autocolor::agent
