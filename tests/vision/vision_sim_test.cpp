@@ -1,0 +1,161 @@
+// The vision path on simulator frames (rendered, noisy, vignetted, clutter around the field), segmented with the
+// baseline map trained on simulator ground truth (tests/support/sim_baseline_map.hpp): detection precision and
+// recall per object kind, range and bearing errors against the true pose. Seeded: the same numbers every run.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/vision/object_ranging.hpp"
+#include "core/vision/pipeline.hpp"
+#include "robot/scenario/scenario.hpp"
+#include "robot/sim/frame_simulator.hpp"
+#include "robot/sim/scene.hpp"
+#include "tests/support/sim_baseline_map.hpp"
+
+namespace autocolor::vision {
+namespace {
+
+struct KindStats {
+  int detectable = 0, found = 0, detections = 0, false_detections = 0, measured = 0;
+  std::vector<double> range_error_ratio, bearing_error_deg;
+  double precision() const { return detections ? 1.0 - static_cast<double>(false_detections) / detections : 1.0; }
+  double recall() const { return detectable ? static_cast<double>(found) / detectable : 1.0; }
+};
+
+double percentile(std::vector<double> values, double share) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(share * static_cast<double>(values.size() - 1))];
+}
+
+double mean(const std::vector<double>& values) {
+  double sum = 0;
+  for (double v : values) sum += v;
+  return values.empty() ? 0 : sum / static_cast<double>(values.size());
+}
+
+// Per object: visible pixels of each colored band (truth labels inside the object's id) and whether it is clipped.
+struct Visibility {
+  std::array<int, 2> band_pixels{};
+  bool clipped = false;
+};
+
+std::vector<Visibility> visibility_of(const world::FieldStructure& field, const sim::SimulatedFrame& frame) {
+  std::vector<Visibility> visible(field.objects.size());
+  for (int v = 0; v < frame.labels.rows; ++v)
+    for (int u = 0; u < frame.labels.cols; ++u) {
+      const int id = frame.object_ids(v, u);
+      if (id < sim::kFirstObjectId || id >= sim::kFirstObjectId + static_cast<int>(field.objects.size())) continue;
+      const auto index = static_cast<std::size_t>(id - sim::kFirstObjectId);
+      const auto& bands = field.objects[index].bands;
+      for (std::size_t b = 0; b < bands.size() && b < 2; ++b)
+        if (frame.labels(v, u) == color::label_of(bands[b].color)) ++visible[index].band_pixels[b];
+      if (u == 0 || v == 0 || u == frame.labels.cols - 1 || v == frame.labels.rows - 1) visible[index].clipped = true;
+    }
+  return visible;
+}
+
+// An object the recognizer must find: every band shows enough pixels and nothing is cut off by the border.
+bool detectable(const world::FieldObject& object, const Visibility& visibility) {
+  const int needed = object.kind == world::ObjectKind::Goal ? 60 : 12;
+  if (visibility.clipped) return false;
+  for (std::size_t b = 0; b < object.bands.size() && b < 2; ++b)
+    if (visibility.band_pixels[b] < needed) return false;
+  return true;
+}
+
+std::map<world::ObjectKind, KindStats> run_frames(const scenario::Scenario& scenario, const color::ColorMap& map,
+                                                  int count, std::uint64_t seed) {
+  const world::FieldStructure& field = scenario.field;
+  sim::FrameSimulator simulator(scenario);
+  VisionPipeline pipeline(field, simulator.intrinsics());
+  std::mt19937_64 rng(seed);
+  // Standing on the field looking around, the head near the horizon where the landmarks are.
+  std::uniform_real_distribution<double> x(-2500, 2500), y(-1600, 1600), heading(-std::numbers::pi, std::numbers::pi),
+      pan(-1.2, 1.2), tilt(-0.35, 0.05);
+  const scenario::Lighting lighting = scenario.lighting.at(0.0);
+  std::map<world::ObjectKind, KindStats> stats;
+  sim::SimulatedFrame frame;
+  for (int i = 0; i < count; ++i) {
+    const world::Pose2D pose{x(rng), y(rng), heading(rng)};
+    const world::HeadAngles head{pan(rng), tilt(rng)};
+    simulator.render(world::camera_pose(pose, head), lighting, rng, frame);
+    const std::vector<Visibility> visible = visibility_of(field, frame);
+    const FrameObjects& objects = pipeline.process(frame.image, map, head);
+    std::vector<bool> found(field.objects.size(), false);
+    for (const Detection& detection : objects.detections) {
+      const auto index = static_cast<std::size_t>(detection.object_index);
+      const world::FieldObject& object = field.objects[index];
+      KindStats& kind = stats[object.kind];
+      ++kind.detections;
+      const bool any_visible = visible[index].band_pixels[0] + visible[index].band_pixels[1] > 0;
+      if (!any_visible || found[index]) {
+        ++kind.false_detections;
+        continue;
+      }
+      found[index] = true;
+      if (detection.clipped || visible[index].clipped) continue;  // the range of a clipped object is a lower bound
+      const world::RangeBearing truth = world::range_bearing(pose, object.position);
+      kind.range_error_ratio.push_back(std::abs(detection.measurement.range - truth.range) / truth.range);
+      kind.bearing_error_deg.push_back(
+          world::rad_to_deg(std::abs(world::normalize_angle(detection.measurement.bearing - truth.bearing))));
+    }
+    for (std::size_t o = 0; o < field.objects.size(); ++o) {
+      if (!detectable(field.objects[o], visible[o])) continue;
+      KindStats& kind = stats[field.objects[o].kind];
+      ++kind.detectable;
+      kind.found += found[o];
+    }
+  }
+  return stats;
+}
+
+TEST(VisionOnSimulatorFrames, FindsTheLandmarksWithAccurateRangeAndBearingThroughTheBaselineMap) {
+  const scenario::Scenario scenario = scenario::load_scenario(std::string(AUTOCOLOR_SCENARIO_DIR) + "/default.json");
+  const color::ColorMap map = test::train_baseline_map(scenario, 30, 1);
+  const auto stats = run_frames(scenario, map, 600, 77);
+  const char* names[] = {"beacon", "goal", "ball", "robot"};
+  for (const auto& [kind, s] : stats)
+    std::printf("%-6s detectable %4d found %4d detections %4d false %3d  precision %.3f recall %.3f  "
+                "|range err| mean %.1f%% p90 %.1f%%  |bearing err| mean %.2f p90 %.2f deg\n",
+                names[static_cast<int>(kind)], s.detectable, s.found, s.detections, s.false_detections, s.precision(),
+                s.recall(), 100 * mean(s.range_error_ratio), 100 * percentile(s.range_error_ratio, 0.9),
+                mean(s.bearing_error_deg), percentile(s.bearing_error_deg, 0.9));
+  const KindStats& beacons = stats.at(world::ObjectKind::Beacon);
+  const KindStats& goals = stats.at(world::ObjectKind::Goal);
+  const KindStats& balls = stats.at(world::ObjectKind::Ball);
+  ASSERT_GE(beacons.detectable, 200);
+  ASSERT_GE(goals.detectable, 60);
+  ASSERT_GE(balls.detectable, 40);
+  // Measured (600 frames, seed 77): precision 1.000 for every kind; recall 0.962 / 1.000 / 0.937. Bounds: the
+  // measured recall less three binomial standard deviations; precision ≥ 0.98 (no ghosts of 630 detections).
+  EXPECT_GE(beacons.precision(), 0.98);
+  EXPECT_GE(goals.precision(), 0.98);
+  EXPECT_GE(balls.precision(), 0.98);
+  EXPECT_GE(beacons.recall(), 0.93);
+  EXPECT_GE(goals.recall(), 0.95);
+  EXPECT_GE(balls.recall(), 0.85);
+  // Range: a beacon's 200 mm of bands span ≈ 24 rows at 1.6 m, so one row of edge error is ≈ 4% (measured mean
+  // 2.2%); a goal's visible face may lie up to half its footprint off its centre (measured 4.8%); the ball's range
+  // comes from its ground contact (measured 1.0%). Bearing: one pixel is 0.30° (measured 0.07°, goals 0.49°:
+  // a quarter of an 800 mm mouth seen aslant at 2 m is 5.7°).
+  const double pixel_deg = world::rad_to_deg(std::atan(1.0 / world::CameraIntrinsics{}.fx()));
+  EXPECT_LE(mean(beacons.range_error_ratio), 0.04);
+  EXPECT_LE(percentile(beacons.range_error_ratio, 0.9), 0.08);
+  EXPECT_LE(mean(goals.range_error_ratio), 0.08);
+  EXPECT_LE(mean(balls.range_error_ratio), 0.03);
+  EXPECT_LE(mean(beacons.bearing_error_deg), pixel_deg);
+  EXPECT_LE(mean(balls.bearing_error_deg), pixel_deg);
+  EXPECT_LE(mean(goals.bearing_error_deg), 1.5);
+}
+
+}  // namespace
+}  // namespace autocolor::vision
