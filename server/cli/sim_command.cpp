@@ -1,6 +1,8 @@
 #include "server/cli/sim_command.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -53,16 +55,17 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
 }
 
 struct LightingArguments {
-  double lux = 0, cct_k = 0;  // 0: not given, the scenario's light at time 0 holds
+  // NaN: not given, the scenario's light at time 0 holds.
+  double lux = std::numeric_limits<double>::quiet_NaN(), cct_k = std::numeric_limits<double>::quiet_NaN();
 };
 
 scenario::Lighting resolve_lighting(const LightingArguments& arguments, const scenario::Scenario& scenario) {
   scenario::Lighting lighting = scenario.lighting.at(0.0);
-  if (arguments.lux != 0) {
+  if (!std::isnan(arguments.lux)) {
     if (!(arguments.lux > 0)) throw UsageError("--lux: expected an illuminance > 0, got " + std::to_string(arguments.lux));
     lighting.lux = arguments.lux;
   }
-  if (arguments.cct_k != 0) {
+  if (!std::isnan(arguments.cct_k)) {
     if (arguments.cct_k < scenario::kMinCctK || arguments.cct_k > scenario::kMaxCctK)
       throw UsageError("--cct: expected a color temperature in 1500..10000 K, got " + std::to_string(arguments.cct_k));
     lighting.cct_k = arguments.cct_k;
