@@ -8,6 +8,7 @@
 
 #include "core/localization/internal/fast_atan2.hpp"
 #include "core/localization/internal/random.hpp"
+#include "core/localization/internal/small_angle.hpp"
 
 namespace autocolor::localization {
 
@@ -37,9 +38,20 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options) : options_(
   std::string error;
   if (!options_.is_valid(&error)) throw std::invalid_argument("ParticleFilterOptions: " + error);
   const std::size_t n = options_.particle_count;
-  for (auto* values : {&x_, &y_, &theta_, &next_x_, &next_y_, &next_theta_}) values->assign(n, 0.0);
+  for (auto* values : {&x_, &y_, &theta_, &sin_, &next_x_, &next_y_, &next_theta_, &next_cos_, &next_sin_})
+    values->assign(n, 0.0);
+  cos_.assign(n, 1.0);
   weight_.assign(n, 1.0 / static_cast<double>(n));
   prepared_.reserve(kMaxObservations);
+}
+
+void ParticleFilter::set_particle(std::size_t i, const world::Pose2D& pose) {
+  x_[i] = pose.x;
+  y_[i] = pose.y;
+  theta_[i] = world::normalize_angle(pose.theta);
+  cos_[i] = std::cos(theta_[i]);
+  sin_[i] = std::sin(theta_[i]);
+  weight_[i] = 1.0 / static_cast<double>(size());
 }
 
 bool ParticleFilter::inside(double x, double y) const {
@@ -49,10 +61,9 @@ bool ParticleFilter::inside(double x, double y) const {
 void ParticleFilter::reset(const world::Pose2D& start, const Eigen::Vector3d& sd, std::mt19937_64& rng) {
   internal::NormalSampler normal;
   for (std::size_t i = 0; i < size(); ++i) {
-    x_[i] = start.x + sd.x() * normal(rng);
-    y_[i] = start.y + sd.y() * normal(rng);
-    theta_[i] = world::normalize_angle(start.theta + sd.z() * normal(rng));
-    weight_[i] = 1.0 / static_cast<double>(size());
+    const double x = start.x + sd.x() * normal(rng);
+    const double y = start.y + sd.y() * normal(rng);
+    set_particle(i, {x, y, start.theta + sd.z() * normal(rng)});
   }
   slow_average_ = fast_average_ = 0;
   last_reset_share_ = 0;
@@ -65,13 +76,7 @@ world::Pose2D ParticleFilter::draw_uniform(std::mt19937_64& rng) {
 }
 
 void ParticleFilter::reset_uniform(std::mt19937_64& rng) {
-  for (std::size_t i = 0; i < size(); ++i) {
-    const world::Pose2D pose = draw_uniform(rng);
-    x_[i] = pose.x;
-    y_[i] = pose.y;
-    theta_[i] = pose.theta;
-    weight_[i] = 1.0 / static_cast<double>(size());
-  }
+  for (std::size_t i = 0; i < size(); ++i) set_particle(i, draw_uniform(rng));
   slow_average_ = fast_average_ = 0;
   last_reset_share_ = 0;
 }
@@ -87,15 +92,21 @@ void ParticleFilter::predict(const world::Pose2D& odometry, std::mt19937_64& rng
     const double dx = odometry.x + translation_sd * normal(rng);
     const double dy = odometry.y + translation_sd * normal(rng);
     const double dtheta = odometry.theta + rotation_sd * normal(rng);
-    const double c = std::cos(theta_[i]), s = std::sin(theta_[i]);
+    const double c = cos_[i], s = sin_[i];
     x_[i] += c * dx - s * dy;
     y_[i] += s * dx + c * dy;
     theta_[i] = world::normalize_angle(theta_[i] + dtheta);
+    // Rotate (cos θ, sin θ) by dθ instead of computing them anew; one Newton step keeps the pair on the unit circle.
+    const internal::SinCos turn = internal::small_angle_sincos(dtheta);
+    const double rotated_c = c * turn.cos - s * turn.sin, rotated_s = s * turn.cos + c * turn.sin;
+    const double unit = 0.5 * (3.0 - (rotated_c * rotated_c + rotated_s * rotated_s));
+    cos_[i] = rotated_c * unit;
+    sin_[i] = rotated_s * unit;
   }
 }
 
 double ParticleFilter::likelihood(std::size_t i) const {
-  const double c = std::cos(theta_[i]), s = std::sin(theta_[i]);
+  const double c = cos_[i], s = sin_[i];
   const double inv_bearing_var = 1.0 / (options_.sensor.bearing_rad * options_.sensor.bearing_rad);
   const double outlier = options_.sensor.outlier_share;
   double product = 1.0;
@@ -170,6 +181,8 @@ void ParticleFilter::resample(std::span<const LandmarkObservation> observations,
     next_x_[k] = x_[source];
     next_y_[k] = y_[source];
     next_theta_[k] = theta_[source];
+    next_cos_[k] = cos_[source];
+    next_sin_[k] = sin_[source];
     pointer += step;
   }
   for (std::size_t k = kept; k < n; ++k) {
@@ -177,10 +190,14 @@ void ParticleFilter::resample(std::span<const LandmarkObservation> observations,
     next_x_[k] = pose.x;
     next_y_[k] = pose.y;
     next_theta_[k] = pose.theta;
+    next_cos_[k] = std::cos(pose.theta);
+    next_sin_[k] = std::sin(pose.theta);
   }
   x_.swap(next_x_);
   y_.swap(next_y_);
   theta_.swap(next_theta_);
+  cos_.swap(next_cos_);
+  sin_.swap(next_sin_);
   std::fill(weight_.begin(), weight_.end(), 1.0 / static_cast<double>(n));
   last_reset_share_ = static_cast<double>(resets) / static_cast<double>(n);
 }
@@ -239,8 +256,8 @@ PoseEstimate ParticleFilter::estimate() const {
   for (std::size_t i = 0; i < size(); ++i) {
     mean_x += weight_[i] * x_[i];
     mean_y += weight_[i] * y_[i];
-    sum_cos += weight_[i] * std::cos(theta_[i]);
-    sum_sin += weight_[i] * std::sin(theta_[i]);
+    sum_cos += weight_[i] * cos_[i];
+    sum_sin += weight_[i] * sin_[i];
   }
   result.mean = {mean_x, mean_y, std::atan2(sum_sin, sum_cos)};
   for (std::size_t i = 0; i < size(); ++i) {

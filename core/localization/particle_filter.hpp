@@ -100,10 +100,12 @@ class ParticleFilter {
   world::Pose2D draw_from_observations(std::span<const LandmarkObservation> observations, std::mt19937_64& rng);
   world::Pose2D draw_uniform(std::mt19937_64& rng);
   bool inside(double x, double y) const;
+  void set_particle(std::size_t i, const world::Pose2D& pose);
 
   ParticleFilterOptions options_;
-  std::vector<double> x_, y_, theta_, weight_;
-  std::vector<double> next_x_, next_y_, next_theta_;  // resampling scratch
+  // cos θ and sin θ are kept beside θ, so that neither step computes them per particle.
+  std::vector<double> x_, y_, theta_, cos_, sin_, weight_;
+  std::vector<double> next_x_, next_y_, next_theta_, next_cos_, next_sin_;  // resampling scratch
   struct PreparedObservation {
     double x, y, range, cos_bearing, sin_bearing, inv_range_var;
   };

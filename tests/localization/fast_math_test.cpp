@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -5,6 +6,7 @@
 
 #include "core/localization/internal/fast_atan2.hpp"
 #include "core/localization/internal/random.hpp"
+#include "core/localization/internal/small_angle.hpp"
 
 namespace autocolor::localization::internal {
 namespace {
@@ -20,6 +22,15 @@ TEST(FastAtan2, AgreesWithStdAtan2WithinTenMicroradiansEverywhere) {
   for (double y : {-1.0, 0.0, 1.0})
     for (double x : {-1.0, 0.0, 1.0}) worst = std::max(worst, std::abs(fast_atan2(y, x) - std::atan2(y, x)));
   EXPECT_LT(worst, 1e-5);
+}
+
+TEST(SmallAngleSinCos, AgreesWithStdWithinATenthOfAPicoradianOverAWholeTurn) {
+  double worst = 0;
+  for (double angle = -3.2; angle <= 3.2; angle += 1e-4) {
+    const SinCos fast = small_angle_sincos(angle);
+    worst = std::max({worst, std::abs(fast.sin - std::sin(angle)), std::abs(fast.cos - std::cos(angle))});
+  }
+  EXPECT_LT(worst, 1e-13);
 }
 
 TEST(NormalSampler, HasUnitMomentsAndGaussianTails) {
