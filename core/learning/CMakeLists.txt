@@ -6,6 +6,7 @@ autocolor_library(learning
     gaze.cpp
     pose_tracker.cpp
     learning_session.cpp
+    localizing_tracker.cpp
     internal/ray_cast.cpp
     internal/known_colors.cpp
     internal/anchor.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/learning/structure_view.hpp"
 
@@ -20,8 +21,9 @@ bool has_known_neighbour(const world::FieldObject& object, int band, const Learn
 }  // namespace
 
 std::optional<Gaze> choose_gaze(const world::FieldStructure& field, const world::CameraIntrinsics& intrinsics,
-                                const world::HeadGeometry& geometry, const world::Pose2D& body, FieldColor color,
-                                const LearnedColors& known, const GazeOptions& options) {
+                                const world::HeadGeometry& geometry, const world::Pose2D& body,
+                                const PoseUncertainty& uncertainty, FieldColor color, const LearnedColors& known,
+                                const GazeOptions& options) {
   std::optional<Gaze> best;
   double best_score = 0;
   for (std::size_t i = 0; i < field.objects.size(); ++i) {
@@ -41,9 +43,18 @@ std::optional<Gaze> choose_gaze(const world::FieldStructure& field, const world:
                 static_cast<int>(i), static_cast<int>(b), 0};
       const StructureView view =
           render_structure(field, intrinsics, world::camera_pose(body, gaze.head, {}, geometry));
-      gaze.visible_pixels = cv::countNonZero(view.mask_of(Surface::part(gaze.object, gaze.band)));
-      const double score = gaze.visible_pixels * (has_known_neighbour(object, gaze.band, known) ? 1.0 : options.unanchored_weight);
-      if (score > best_score) best_score = score, best = gaze;
+      cv::Mat1b mask = view.mask_of(Surface::part(gaze.object, gaze.band));
+      gaze.visible_pixels = cv::countNonZero(mask);
+      // The image shift one sigma of pose error causes at the object's range (small-angle).
+      const double range = std::max(300.0, to_object.norm());
+      const int margin =
+          has_known_neighbour(object, gaze.band, known)
+              ? options.anchored_margin_px
+              : 1 + static_cast<int>(std::ceil(intrinsics.fx() * (uncertainty.heading_rad + uncertainty.position_mm / range)));
+      if (margin >= intrinsics.width) continue;
+      cv::erode(mask, mask, cv::getStructuringElement(cv::MORPH_RECT, {2 * margin + 1, 3}));
+      gaze.expected_samples = cv::countNonZero(mask);
+      if (gaze.expected_samples > best_score) best_score = gaze.expected_samples, best = gaze;
     }
   }
   return best;

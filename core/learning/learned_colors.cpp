@@ -24,6 +24,7 @@ const color::ModelChoice& LearnedColors::learn(FieldColor color, std::span<const
   if (auto* gaussian = std::get_if<color::GaussianModel>(&choice.model)) {
     const Eigen::Vector3d from_black = gaussian->mean - Eigen::Vector3d(0, 128, 128);
     gaussian->covariance += options_.shading_sd_share * options_.shading_sd_share * from_black * from_black.transpose();
+    gaussian->covariance.diagonal().tail<2>().array() += options_.view_chroma_sd * options_.view_chroma_sd;
   }
   choices_[color::label_of(color)] = std::move(choice);
 

@@ -22,7 +22,10 @@ struct FitOptions {
   // One pose sees a surface under one light geometry; from elsewhere it is lit more or less (shading scales
   // RGB, so in YCbCr it moves along the line from black (0, 128, 128) through the mean). A Gaussian gets this
   // share of its mean's distance from black as extra sd along that line, so the map generalises across views.
-  double shading_sd_share = 0.15;
+  double shading_sd_share = 0.25;
+  // The camera's color processing is not linear (gamma, saturation), so other views also drift in chroma a
+  // little off that line: this much extra sd (levels) in Cb and Cr.
+  double view_chroma_sd = 5;
   color::ModelChoiceOptions model_choice;
   color::ColorMapOptions map;
 };

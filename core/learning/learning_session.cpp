@@ -7,7 +7,7 @@
 namespace autocolor::learning {
 
 std::string SessionOptions::validation_error() const {
-  if (scan_pans_rad.empty()) return "scan_pans_rad must not be empty";
+  if (scan_pans_rad.empty() || scan_tilts_rad.empty()) return "scan_pans_rad and scan_tilts_rad must not be empty";
   if (frames_per_scan_pan < 1 || frames_per_look < 1) return "frames_per_scan_pan and frames_per_look must be >= 1";
   if (max_settle_frames < 0 || !(settled_head_rad > 0)) return "max_settle_frames must be >= 0, settled_head_rad > 0";
   if (!(max_walk_s > 0)) return "max_walk_s must be > 0";
@@ -34,8 +34,8 @@ class Session {
 
   SessionResult run(const world::Pose2D& start, std::span<const LearningStep> plan) {
     const double started = robot_.now();
-    tracker_.reset(start);
-    robot_.take_odometry();  // motion before the session is not ours
+    start_ = start;
+    tracker_.start_at(start);
     for (FieldColor color : {FieldColor::Green, FieldColor::White}) scan(color);
     for (const LearningStep& step : plan) move_and_learn(step);
     robot_.set_head(options_.walking_head);
@@ -46,11 +46,9 @@ class Session {
 
  private:
   agent::CameraFrame frame() {
-    std::optional<agent::CameraFrame> frame = robot_.next_frame();
+    std::optional<agent::CameraFrame> frame = tracker_.next_frame(result_.colors.map());
     if (!frame) throw std::runtime_error("learning session: the robot's camera ended mid-session");
     ++result_.frames;
-    tracker_.on_odometry(robot_.take_odometry());
-    tracker_.on_frame(*frame, result_.colors.map());
     if (result_.illumination_histograms.size() < options_.max_illumination_histograms &&
         std::bernoulli_distribution(options_.illumination_frame_share)(rng_)) {
       illumination::RgHistogram histogram = illumination::rg_histogram(frame->image);
@@ -70,10 +68,13 @@ class Session {
     }
   }
 
-  // Samples `color` in one frame into `samples`, keeping the outcome's counts.
-  void sample_frame(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples) {
+  // Samples `color` in one frame into `samples`, keeping the outcome's counts. `exact_pose`: the robot has not
+  // moved from the known start pose, so the pose is certain whatever the tracker's spread.
+  void sample_frame(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples,
+                    const std::optional<world::Pose2D>& exact_pose = std::nullopt) {
     const agent::CameraFrame seen = frame();
-    const BelievedView view{tracker_.pose(), seen.head, tracker_.uncertainty(), options_.head_geometry};
+    const BelievedView view{exact_pose.value_or(tracker_.pose()), seen.head,
+                            exact_pose ? PoseUncertainty{} : tracker_.uncertainty(), options_.head_geometry};
     const ExtractionResult extraction =
         extract_color_samples(field_, intrinsics_, view, seen.image, color, result_.colors.map(), options_.extraction);
     ++outcome.frames_looked;
@@ -107,17 +108,17 @@ class Session {
     return outcome;
   }
 
-  // Green from the carpet and white from the lines, panning the head at the start pose.
+  // Green from the carpet and white from the lines, panning the head at the start pose, known exactly there.
   void scan(FieldColor color) {
     StepOutcome outcome = begin(color);
     outcome.scanned = true;
     std::vector<cv::Vec3b> samples;
-    for (double pan : options_.scan_pans_rad) {
-      settle_head({pan, options_.scan_tilt_rad});
-      for (int i = 0; i < options_.frames_per_scan_pan; ++i) sample_frame(color, outcome, samples);
-    }
-    outcome.believed_pose = tracker_.pose();
-    outcome.uncertainty = tracker_.uncertainty();
+    for (double tilt : options_.scan_tilts_rad)
+      for (double pan : options_.scan_pans_rad) {
+        settle_head({pan, tilt});
+        for (int i = 0; i < options_.frames_per_scan_pan; ++i) sample_frame(color, outcome, samples, start_);
+      }
+    outcome.believed_pose = start_;
     finish(outcome, samples);
   }
 
@@ -126,6 +127,7 @@ class Session {
     outcome.target = step.target;
     robot_.set_head(options_.walking_head);
     robot_.walk(agent::WalkCommand::absolute(step.target, tracker_.pose()));
+    tracker_.on_walk_started();
     const double walk_started = robot_.now();
     while (robot_.is_walking()) {
       if (robot_.now() - walk_started > options_.max_walk_s) {
@@ -138,7 +140,7 @@ class Session {
     outcome.uncertainty = tracker_.uncertainty();
     std::vector<cv::Vec3b> samples;
     const std::optional<Gaze> gaze = choose_gaze(field_, intrinsics_, options_.head_geometry, tracker_.pose(),
-                                                 step.color, result_.colors, options_.gaze);
+                                                 tracker_.uncertainty(), step.color, result_.colors, options_.gaze);
     if (!gaze) {
       outcome.rejection = Rejection::NotInView;
       outcome.message = std::string("no ") + std::string(color::name_of(step.color)) + " band can be brought into view";
@@ -157,6 +159,7 @@ class Session {
   std::mt19937_64& rng_;
   const StepCallback& on_step_;
   SessionResult result_;
+  world::Pose2D start_;
 };
 
 }  // namespace

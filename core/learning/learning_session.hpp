@@ -47,7 +47,7 @@ struct StepOutcome {
 
 struct SessionOptions {
   std::vector<double> scan_pans_rad = {-1.2, -0.8, -0.4, 0.0, 0.4, 0.8, 1.2};
-  double scan_tilt_rad = -0.45;         // the carpet and its lines fill the view
+  std::vector<double> scan_tilts_rad = {-0.2, -0.6};  // far (poles, lines) and near (wide lines, carpet)
   int frames_per_scan_pan = 2;
   int frames_per_look = 4;
   int max_settle_frames = 30;           // the head reaches its target within this many frames, or looks anyway
@@ -75,8 +75,9 @@ struct SessionResult {
 
 using StepCallback = std::function<void(const StepOutcome&)>;
 
-// The robot must stand at `start` (the tracker is reset there). Throws std::runtime_error when the robot's
-// camera ends mid-session, std::invalid_argument for invalid options. Randomness only from `rng`.
+// The robot must stand at `start` (the tracker starts there); frames come through the tracker, commands go to
+// `robot` (the one the tracker takes its frames from). Throws std::runtime_error when the robot's camera ends
+// mid-session, std::invalid_argument for invalid options. Randomness only from `rng`.
 SessionResult run_learning_session(agent::Robot& robot, const world::FieldStructure& field, const world::Pose2D& start,
                                    std::span<const LearningStep> plan, PoseTracker& tracker,
                                    const SessionOptions& options, std::mt19937_64& rng,

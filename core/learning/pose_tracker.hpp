@@ -1,24 +1,27 @@
 #pragma once
-// Where the robot believes it is while it learns: fed the legs' odometry and the frames, asked for the pose and
-// how sure it is. Dead reckoning from the known start pose until localization with the partial map works;
-// a particle filter behind the same interface once it does.
+// Where the robot believes it is while it learns: it takes each frame from the robot with the legs' odometry and
+// updates the pose; asked for the pose and how sure it is. Dead reckoning from the known start pose, or the
+// localizing robot (particle filter over the landmarks of the colors known so far) behind the same interface.
 
 #include "core/agent/robot.hpp"
 #include "core/color/color_map.hpp"
 #include "core/learning/sample_extraction.hpp"
 #include "core/world/pose.hpp"
 
+#include <optional>
+
 namespace autocolor::learning {
 
 class PoseTracker {
  public:
   virtual ~PoseTracker() = default;
-  // The robot stands exactly at `start` (the paper's known starting pose).
-  virtual void reset(const world::Pose2D& start) = 0;
-  // The body motion the legs measured since the last call, in the robot frame then.
-  virtual void on_odometry(const world::Pose2D& motion) = 0;
-  // A frame and the colors known so far (nullptr: none), to correct the pose where it can.
-  virtual void on_frame(const agent::CameraFrame& frame, const color::ColorMap* known) = 0;
+  // The robot stands at `start` (the paper's known starting pose); motion before now is dropped.
+  virtual void start_at(const world::Pose2D& start) = 0;
+  // Takes the robot's next frame, moves the pose by the odometry since the last one and corrects it by the
+  // frame where the colors known so far (nullptr: none) allow. Nothing when the robot's source has ended.
+  virtual std::optional<agent::CameraFrame> next_frame(const color::ColorMap* known) = 0;
+  // A new walk was commanded (its slip is drawn anew: errors of different walks are independent).
+  virtual void on_walk_started() {}
   virtual world::Pose2D pose() const = 0;
   virtual PoseUncertainty uncertainty() const = 0;
 };
@@ -32,22 +35,27 @@ struct DeadReckoningOptions {
   double heading_sd_per_mm = 0.00006;
 };
 
-// Integrates odometry; ignores frames. The sd grows linearly with the distance walked and turned: a walk's slip
-// is systematic (legs slip by a scale drawn per walk), so its per-frame pieces add as sds, not as variances.
+// Integrates odometry; ignores frames. Within a walk the sd grows linearly with the distance walked and turned
+// (the legs slip by a scale drawn per walk, so its per-frame pieces add as sds); walks add as variances; the
+// heading error of earlier walks turns into position error as the robot walks on.
+// Refers to `robot`, which must outlive it.
 class DeadReckoning final : public PoseTracker {
  public:
-  explicit DeadReckoning(const DeadReckoningOptions& options = {}) : options_(options) {}
+  explicit DeadReckoning(agent::Robot& robot, const DeadReckoningOptions& options = {})
+      : robot_(robot), options_(options) {}
 
-  void reset(const world::Pose2D& start) override;
-  void on_odometry(const world::Pose2D& motion) override;
-  void on_frame(const agent::CameraFrame&, const color::ColorMap*) override {}
+  void start_at(const world::Pose2D& start) override;
+  std::optional<agent::CameraFrame> next_frame(const color::ColorMap* known) override;
+  void on_walk_started() override;
   world::Pose2D pose() const override { return pose_; }
-  PoseUncertainty uncertainty() const override { return sd_; }
+  PoseUncertainty uncertainty() const override;
 
  private:
+  agent::Robot& robot_;
   DeadReckoningOptions options_;
   world::Pose2D pose_;
-  PoseUncertainty sd_;
+  PoseUncertainty earlier_variance_;  // of the finished walks (mm², rad²)
+  PoseUncertainty walk_sd_;           // of the current walk
 };
 
 }  // namespace autocolor::learning

@@ -73,8 +73,15 @@ std::string describe(const world::FieldStructure& field, const Surface& surface)
 
 std::vector<Surface> surfaces_of_color(const world::FieldStructure& field, FieldColor color) {
   if (color == FieldColor::Green) return {Surface::carpet()};
-  if (color == FieldColor::White) return {Surface::line()};
   std::vector<Surface> surfaces;
+  if (color == FieldColor::White) {
+    // The lines, and the beacons' poles (white below their bands).
+    surfaces.push_back(Surface::line());
+    for (std::size_t i = 0; i < field.objects.size(); ++i)
+      if (field.objects[i].kind == world::ObjectKind::Beacon)
+        surfaces.push_back(Surface::part(static_cast<int>(i), Surface::kBelowBands));
+    return surfaces;
+  }
   for (std::size_t i = 0; i < field.objects.size(); ++i)
     for (std::size_t band = 0; band < field.objects[i].bands.size(); ++band)
       if (field.objects[i].bands[band].color == color)
@@ -83,7 +90,7 @@ std::vector<Surface> surfaces_of_color(const world::FieldStructure& field, Field
 }
 
 // The field points where pose error moves the region most: its pixels of least and greatest column and row
-// (scale errors move edges most) and its pixel of median depth.
+// (scale errors move edges most) and its pixel of median depth. None for an empty region.
 std::vector<Eigen::Vector3d> probe_points(const Context& context, const cv::Mat1b& region) {
   std::vector<std::pair<float, cv::Point>> depths;
   cv::Point left(region.cols, 0), right(-1, 0), top(0, region.rows), bottom(0, -1);
@@ -96,7 +103,7 @@ std::vector<Eigen::Vector3d> probe_points(const Context& context, const cv::Mat1
       if (v < top.y) top = {u, v};
       if (v > bottom.y) bottom = {u, v};
     }
-  assert(!depths.empty());
+  if (depths.empty()) return {};
   const auto middle = depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2);
   std::nth_element(depths.begin(), middle, depths.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });

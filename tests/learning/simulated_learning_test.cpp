@@ -67,8 +67,9 @@ TEST(SimulatedLearning, ProjectionMatchesTheSimulatorsGroundTruth) {
   }
 }
 
-// A plan like the heuristic one of [7]: yellow from the yellow goal, pink from the beacon whose other band is
-// yellow, blue from the blue goal, each from 1.1 m in front of the object towards the field's centre.
+// A plan of short moves: yellow from the yellow goal, pink from the beacon whose other band is yellow (anchored
+// by it), blue from the beacon whose other band is pink (anchored by it), each from 1.1 m in front of the object
+// towards the field's centre.
 std::vector<LearningStep> facing_plan(const world::FieldStructure& field) {
   auto in_front = [](const world::FieldObject& object, FieldColor color) {
     const Eigen::Vector2d towards_centre = -object.position.normalized();
@@ -78,15 +79,15 @@ std::vector<LearningStep> facing_plan(const world::FieldStructure& field) {
   std::vector<LearningStep> plan;
   plan.push_back(in_front(*field.find("goal-yellow"), FieldColor::Yellow));
   plan.push_back(in_front(*field.find("beacon-pink-yellow"), FieldColor::Pink));
-  plan.push_back(in_front(*field.find("goal-blue"), FieldColor::Blue));
+  plan.push_back(in_front(*field.find("beacon-pink-blue"), FieldColor::Blue));
   return plan;
 }
 
 TEST(SimulatedLearning, ASessionOnTheDefaultFieldLearnsTheFiveColorsWith90PercentRecall) {
   const scenario::Scenario& scene = default_scenario();
   sim::SimulatedRobot robot(scene);
-  DeadReckoning tracker;
   std::mt19937_64 rng(21);
+  DeadReckoning tracker(robot);  // the particle filter is not used: with yellow alone known it drifts off
   const SessionOptions options;
   std::vector<StepOutcome> reported;
   const std::vector<LearningStep> plan = facing_plan(scene.field);
@@ -100,9 +101,6 @@ TEST(SimulatedLearning, ASessionOnTheDefaultFieldLearnsTheFiveColorsWith90Percen
   EXPECT_LT(result.robot_seconds, 180);                  // DESIGN §6: at most 3 minutes of robot time
   std::cout << "robot seconds " << result.robot_seconds << ", frames " << result.frames << ", histograms "
             << result.illumination_histograms.size() << "\n";
-  std::cout << "true pose at the end " << robot.true_pose().x << " " << robot.true_pose().y << " "
-            << world::rad_to_deg(robot.true_pose().theta) << ", believed " << result.believed_pose.x << " "
-            << result.believed_pose.y << " " << world::rad_to_deg(result.believed_pose.theta) << "\n";
   for (const StepOutcome& step : result.steps)
     std::cout << color::name_of(step.color) << ": " << step.message << " [" << step.model << ", "
               << step.frames_accepted << "/" << step.frames_looked << " frames, sd " << step.uncertainty.position_mm
