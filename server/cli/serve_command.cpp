@@ -7,11 +7,15 @@
 #include <memory>
 #include <optional>
 #include <pthread.h>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "db/store.hpp"
 #include "robot/scenario/scenario.hpp"
+#include "robot/sources/folder_source.hpp"
+#include "robot/sources/video_source.hpp"
 #include "server/daemon/baseline.hpp"
 #include "server/daemon/daemon.hpp"
 #include "server/daemon/resource_paths.hpp"
@@ -33,6 +37,7 @@ struct ServeArguments {
   std::string scenario;
   std::string camera;
   std::string folder;
+  std::string pose;  // a fixed camera's X,Y,THETA
   std::string db = "autocolor-data/autocolor.sqlite";
   std::string listen = "127.0.0.1";
   std::uint16_t http_port = 8080;
@@ -54,10 +59,67 @@ sigset_t block_stop_signals() {
   return signals;
 }
 
+// "X,Y,THETA" in mm, mm, degrees.
+world::Pose2D parse_pose(const std::string& text) {
+  std::vector<double> values;
+  std::stringstream stream(text);
+  std::string part;
+  while (std::getline(stream, part, ',')) {
+    std::size_t used = 0;
+    try {
+      values.push_back(std::stod(part, &used));
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != part.size()) break;
+  }
+  if (values.size() != 3 || text.back() == ',') {
+    throw UsageError("--pose: expected X,Y,THETA (mm, mm, degrees), got \"" + text + "\"");
+  }
+  return {values[0], values[1], world::deg_to_rad(values[2])};
+}
+
+// The robot the daemon runs on, and what the loop knows of where it stands.
+struct Source {
+  std::unique_ptr<agent::Robot> robot;
+  daemon::SimulationAccess* simulation = nullptr;
+  std::optional<world::Pose2D> start_pose;
+  std::string description;  // for the start-up lines and the run record
+};
+
+Source open_source(const ServeArguments& arguments, const scenario::Scenario& scenario, const fs::path& scenario_path) {
+  Source source;
+  if (arguments.source == "sim") {
+    if (!arguments.pose.empty()) throw UsageError("--pose is for a fixed camera (--source camera|folder)");
+    auto simulated = std::make_unique<daemon::SimulatedSource>(scenario, arguments.seed);
+    source.simulation = simulated.get();
+    source.robot = std::move(simulated);
+    source.start_pose = scenario.start_poses.front();  // where SimulatedSource starts
+    source.description = "simulated ERS-7 on " + scenario_path.string();
+    return source;
+  }
+  if (!arguments.pose.empty()) source.start_pose = parse_pose(arguments.pose);
+  try {
+    if (arguments.source == "camera") {
+      if (arguments.camera.empty()) throw UsageError("--source camera needs --camera DEVICE|URL");
+      source.robot = std::make_unique<sources::VideoSource>(arguments.camera, source.start_pose);
+      source.description = "camera " + arguments.camera;
+    } else {
+      if (arguments.folder.empty()) throw UsageError("--source folder needs --folder DIR");
+      source.robot = std::make_unique<sources::FolderSource>(arguments.folder, source.start_pose);
+      source.description = "recorded folder " + arguments.folder;
+    }
+  } catch (const sources::SourceError& error) {
+    throw UsageError("--" + arguments.source + ": " + error.what());
+  }
+  source.description += " on the field of " + scenario_path.string() +
+                        (source.start_pose ? " (fixed pose " + arguments.pose + ")" : " (pose unknown)");
+  return source;
+}
+
 void run_serve(const ServeArguments& arguments) {
-  if (arguments.source != "sim") {
-    throw UsageError("--source " + arguments.source +
-                     ": the camera and recorded-folder sources are not built into this version yet; use --source sim");
+  if (arguments.source == "sim" && (!arguments.camera.empty() || !arguments.folder.empty())) {
+    throw UsageError("--camera and --folder need --source camera or --source folder");
   }
   const fs::path scenario_path = arguments.scenario.empty()
                                      ? daemon::find_in_tree("robot/scenarios/default.json").value_or("robot/scenarios/default.json")
@@ -81,29 +143,32 @@ void run_serve(const ServeArguments& arguments) {
   if (const std::string error = daemon::validation_error(options); !error.empty()) throw UsageError(error);
 
   const scenario::Scenario scenario = scenario::load_scenario(scenario_path);
+  Source source = open_source(arguments, scenario, scenario_path);
   const fs::path db_path = fs::absolute(arguments.db);
   if (db_path.has_parent_path()) fs::create_directories(db_path.parent_path());
   db::Store store(db_path);
   daemon::StorePersistence persistence(store);
   daemon::StoreEventWriter event_writer(store);
   const auto run = store.begin_run(
-      {"serve", scenario_path.string(), arguments.seed,
+      {"serve", source.simulation ? scenario_path.string() : source.description, arguments.seed,
        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count()});
 
-  std::cout << "autocolor serve: simulated ERS-7 on " << scenario_path.string() << " (seed " << arguments.seed
-            << ", speed ×" << arguments.speed << ")\n"
-            << "  database   " << db_path.string() << "\n"
-            << "  learning   " << daemon::kBaselineOrigin << " (" << daemon::kBaselineFrameCount
-            << " frames) until autonomous learning lands\n"
-            << std::flush;
+  std::cout << "autocolor serve: " << source.description << " (seed " << arguments.seed << ", speed ×"
+            << arguments.speed << ")\n"
+            << "  database   " << db_path.string() << "\n";
+  if (source.simulation) {
+    std::cout << "  learning   " << daemon::kBaselineOrigin << " (" << daemon::kBaselineFrameCount
+              << " frames) until autonomous learning lands\n";
+  }
+  std::cout << std::flush;
 
   const sigset_t stop_signals = block_stop_signals();
-  auto source = std::make_unique<daemon::SimulatedSource>(scenario, arguments.seed);
   daemon::DaemonParts parts;
-  parts.simulation = source.get();
-  parts.robot = std::move(source);
+  parts.simulation = source.simulation;
+  parts.robot = std::move(source.robot);
   parts.persistence = &persistence;
   parts.field = scenario.field;
+  parts.start_pose = source.start_pose;
   parts.on_event = [&event_writer](const daemon::Event& event) { event_writer.enqueue(event); };
   daemon::Daemon server(options, std::move(parts));
 
@@ -129,11 +194,15 @@ void run_serve(const ServeArguments& arguments) {
 void add_serve_command(CLI::App& app) {
   auto arguments = std::make_shared<ServeArguments>();
   CLI::App* serve = app.add_subcommand("serve", "Run the robot daemon: REST API and dashboard, live Foxglove stream");
-  serve->add_option("--source", arguments->source, "Frame source: sim (camera and folder come later)")
-      ->check(CLI::IsMember({"sim", "camera", "folder"}));
-  serve->add_option("--scenario", arguments->scenario, "Scenario file for the simulated source (default robot/scenarios/default.json)");
-  serve->add_option("--camera", arguments->camera, "Camera device or URL for --source camera");
-  serve->add_option("--folder", arguments->folder, "Recorded folder for --source folder");
+  serve->add_option("--source", arguments->source, "Frame source: sim, camera (--camera) or folder (--folder)")
+      ->check(CLI::IsMember({"sim", "camera", "folder"}))
+      ->capture_default_str();
+  serve->add_option("--scenario", arguments->scenario,
+                    "Scenario file: the simulated field, and the field structure for every source (default robot/scenarios/default.json)");
+  serve->add_option("--camera", arguments->camera, "Camera device index, video file or stream URL for --source camera");
+  serve->add_option("--folder", arguments->folder, "Folder of recorded PNG frames for --source folder");
+  serve->add_option("--pose", arguments->pose,
+                    "Fixed camera's body pose X,Y,THETA (mm, mm, degrees) on the field; without it the pose is unknown");
   serve->add_option("--db", arguments->db, "SQLite file of the store (created if missing)")->capture_default_str();
   serve->add_option("--listen", arguments->listen, "Address to listen on (not loopback: needs --token)")->capture_default_str();
   serve->add_option("--http-port", arguments->http_port, "Port of the REST API and dashboard (0: any free one)")->capture_default_str();

@@ -87,13 +87,16 @@ struct Daemon::Impl {
 Daemon::Daemon(const DaemonOptions& options, DaemonParts parts) {
   if (const std::string error = validation_error(options); !error.empty()) throw std::invalid_argument(error);
   if (!parts.robot) throw std::invalid_argument("the daemon needs a robot");
+  if (!parts.field) throw std::invalid_argument("the daemon needs the field the robot is on");
   impl_ = std::make_unique<Impl>(options, std::move(parts));
   Impl& d = *impl_;
   if (d.parts.on_event) d.events.set_listener(d.parts.on_event);
   auto start = d.starting_illumination();
 
-  d.loop = std::make_unique<RobotLoop>(*d.parts.robot, d.parts.simulation, options.loop,
-                                       LoopChannels{d.commands, d.snapshots, d.events, d.metrics, d.catalog});
+  LoopOptions loop_options = options.loop;
+  loop_options.seed = options.seed;
+  d.loop = std::make_unique<RobotLoop>(*d.parts.robot, d.parts.simulation, LoopWorld{*d.parts.field, d.parts.start_pose},
+                                       loop_options, LoopChannels{d.commands, d.snapshots, d.events, d.metrics, d.catalog});
   d.loop->use(start);
 
   LiveStreamOptions stream_options;

@@ -36,7 +36,8 @@ struct DaemonParts {
   std::unique_ptr<agent::Robot> robot;
   SimulationAccess* simulation = nullptr;            // the same object as robot when simulated, else null
   IlluminationPersistence* persistence = nullptr;     // the store; null keeps illuminations in memory
-  std::optional<world::FieldStructure> field;          // the field the robot is given (simulation: the scenario's)
+  std::optional<world::FieldStructure> field;          // the field the robot is on (simulation: the scenario's); required
+  std::optional<world::Pose2D> start_pose;             // where the particle filter starts; none: anywhere on the field
   std::function<void(const Event&)> on_event;          // sees every event (the store's writer); may be empty
 };
 

@@ -72,6 +72,17 @@ std::optional<std::int64_t> id_parameter(const std::string& text) {
 
 Json pose_json(const world::Pose2D& pose) { return {{"x_mm", pose.x}, {"y_mm", pose.y}, {"theta_rad", pose.theta}}; }
 
+// The particle filter's mean with its spread: standard deviations and the covariance of (x mm, y mm, θ rad).
+Json estimate_json(const localization::PoseEstimate& estimate) {
+  Json body = pose_json(estimate.mean);
+  const Eigen::Matrix3d& c = estimate.covariance;
+  body["sd_x_mm"] = std::sqrt(c(0, 0));
+  body["sd_y_mm"] = std::sqrt(c(1, 1));
+  body["sd_theta_rad"] = std::sqrt(c(2, 2));
+  body["covariance"] = {{c(0, 0), c(0, 1), c(0, 2)}, {c(1, 0), c(1, 1), c(1, 2)}, {c(2, 0), c(2, 1), c(2, 2)}};
+  return body;
+}
+
 Json gaussian_json(const illumination::DistanceGaussian& g) { return {{"mean", g.mean}, {"sd", g.sd}}; }
 
 Json illumination_json(const IlluminationEntry& entry, bool in_use) {
@@ -179,14 +190,16 @@ struct HttpApi::Impl {
       body["robot_time_s"] = snapshot->robot_time_s;
       body["frame_rate_hz"] = snapshot->frame_rate_hz;
       body["color_map_origin"] = snapshot->color_map_origin;
-      body["pose_estimate"] = snapshot->pose_estimate ? pose_json(*snapshot->pose_estimate) : Json(nullptr);
+      body["pose_estimate"] = snapshot->pose_estimate ? estimate_json(*snapshot->pose_estimate) : Json(nullptr);
       body["true_pose"] = snapshot->true_pose ? pose_json(*snapshot->true_pose) : Json(nullptr);
       body["lighting"] = snapshot->lighting
                              ? Json{{"lux", snapshot->lighting->lux}, {"cct_k", snapshot->lighting->cct_k}}
                              : Json(nullptr);
       const auto& t = snapshot->stage_times;
-      body["stage_ms"] = {{"capture", t.capture_ms}, {"segmentation", t.segmentation_ms}, {"vision", t.vision_ms},
-                          {"localization", t.localization_ms}, {"illumination", t.illumination_ms}};
+      body["stage_ms"] = {{"capture", t.capture_ms},
+                          {"vision_localization", t.vision_localization_ms},
+                          {"illumination", t.illumination_ms}};
+      body["detections"] = snapshot->detections.size();
       Json current = nullptr;
       if (auto id = id_parameter(snapshot->current_illumination_id)) {
         if (auto entry = context.catalog.find(*id)) current = {{"id", entry->id}, {"name", entry->name}};
@@ -285,6 +298,19 @@ struct HttpApi::Impl {
     }
     send_json(res, 202, {{"lux", *lux}, {"cct", *cct}, {"mode", command.change == LightingChange::Ramp ? "ramp" : "step"},
                          {"duration_s", command.duration_s}});
+  }
+
+  // A person switches the loop to a stored illumination's map by hand; the loop logs it when it applies it.
+  void use(const httplib::Request& req, httplib::Response& res) {
+    if (!authorised(req, res)) return;
+    auto entry = entry_or_404(req, res);
+    if (!entry) return;
+    const Json body = {{"illumination", {{"id", entry->id}, {"name", entry->name}}}};
+    if (!context.commands.push(UseIllumination{std::move(entry), "chosen by hand over REST"})) {
+      send_error(res, 503, "busy", "the loop's command queue is full; try again");
+      return;
+    }
+    send_json(res, 202, body);
   }
 
   void import_document(const httplib::Request& req, httplib::Response& res) {
@@ -415,6 +441,7 @@ struct HttpApi::Impl {
       if (auto entry = entry_or_404(req, res)) export_document(entry->id, res);
     });
     server.Post(v1 + "/illuminations/import", [this](const auto& req, auto& res) { import_document(req, res); });
+    server.Post(v1 + R"(/illuminations/([^/]+)/use)", [this](const auto& req, auto& res) { use(req, res); });
     server.Delete(v1 + R"(/illuminations/([^/]+))", [this](const auto& req, auto& res) { remove(req, res); });
     server.Post(v1 + "/learn", [this](const auto& req, auto& res) { learn(req, res); });
     server.Get(v1 + "/jobs", [this](const httplib::Request&, httplib::Response& res) {

@@ -10,9 +10,9 @@
 
 namespace autocolor::daemon {
 
-enum class Stage { Capture, Segmentation, Vision, Localization, Illumination };
-inline constexpr std::array<const char*, 5> kStageNames = {"capture", "segmentation", "vision", "localization",
-                                                           "illumination"};
+// The stages of snapshot.hpp's StageTimes.
+enum class Stage { Capture, VisionLocalization, Illumination };
+inline constexpr std::array<const char*, 3> kStageNames = {"capture", "vision_localization", "illumination"};
 
 // Algorithm 1's outcomes of the every-0.5 s test.
 enum class Decision { Stay, Switch, NewIllumination };

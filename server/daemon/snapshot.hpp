@@ -13,6 +13,7 @@
 
 #include "core/color/color_map.hpp"
 #include "core/color/ycbcr.hpp"
+#include "core/localization/particle_filter.hpp"
 #include "core/world/pose.hpp"
 #include "server/daemon/simulation_access.hpp"
 
@@ -44,8 +45,11 @@ struct IlluminationTest {
   std::string current_illumination_id;
 };
 
+// Wall time of the frame's stages. `vision_localization` is one agent::LocalizingRobot step beyond the capture:
+// segmentation, object recognition and the particle filter's predict and update, which core/ runs in one call
+// (core reads no clocks, so it cannot split it).
 struct StageTimes {
-  double capture_ms = 0, segmentation_ms = 0, vision_ms = 0, localization_ms = 0, illumination_ms = 0;
+  double capture_ms = 0, vision_localization_ms = 0, illumination_ms = 0;
 };
 
 enum class LoopState { Starting, Running, Ended, Stopped };
@@ -65,8 +69,8 @@ struct Snapshot {
   std::string current_illumination_id;
 
   std::vector<Detection> detections;
-  std::optional<world::Pose2D> pose_estimate;
-  std::vector<Particle> particles;
+  std::optional<localization::PoseEstimate> pose_estimate;  // the particle filter's mean and covariance
+  std::vector<Particle> particles;  // an even subsample of the filter's
   std::optional<world::Pose2D> true_pose;  // simulation only
   std::optional<Lighting> lighting;        // simulation only
   std::vector<world::Pose2D> planned_path;

@@ -38,6 +38,10 @@ std::vector<ChannelInfo> channel_table() {
           R"(,"background_color":)" + color + "}}}");
   const std::string pose_in_frame =
       object_schema("foxglove.PoseInFrame", time + R"(,"frame_id":{"type":"string"},"pose":)" + pose_schema());
+  // The estimate adds its covariance: 9 numbers, row-major over (x m, y m, yaw rad); Foxglove tools ignore it.
+  const std::string estimate_in_frame = object_schema(
+      "foxglove.PoseInFrame", time + R"(,"frame_id":{"type":"string"},"pose":)" + pose_schema() +
+                                  R"(,"covariance":{"type":"array","items":{"type":"number"}})");
   const std::string poses_in_frame = object_schema(
       "foxglove.PosesInFrame", time + R"(,"frame_id":{"type":"string"},"poses":{"type":"array","items":)" + pose_schema() + "}");
   const std::string js_distance = object_schema(
@@ -52,7 +56,7 @@ std::vector<ChannelInfo> channel_table() {
       channel(kCameraImage, "/camera/image", "foxglove.CompressedImage", compressed_image),
       channel(kSegmentation, "/camera/segmentation", "foxglove.CompressedImage", compressed_image),
       channel(kDetections, "/vision/detections", "foxglove.ImageAnnotations", annotations),
-      channel(kPoseEstimate, "/localization/pose", "foxglove.PoseInFrame", pose_in_frame),
+      channel(kPoseEstimate, "/localization/pose", "foxglove.PoseInFrame", estimate_in_frame),
       channel(kTruePose, "/simulation/true_pose", "foxglove.PoseInFrame", pose_in_frame),
       channel(kParticles, "/localization/particles", "foxglove.PosesInFrame", poses_in_frame),
       channel(kPlannedPath, "/planning/path", "foxglove.PosesInFrame", poses_in_frame),
@@ -69,6 +73,14 @@ Json time_json(std::uint64_t ns) { return {{"sec", ns / 1'000'000'000}, {"nsec",
 Json pose_json(const world::Pose2D& pose) {
   return {{"position", {{"x", pose.x / 1000.0}, {"y", pose.y / 1000.0}, {"z", 0.0}}},
           {"orientation", {{"x", 0.0}, {"y", 0.0}, {"z", std::sin(pose.theta / 2)}, {"w", std::cos(pose.theta / 2)}}}};
+}
+
+Json covariance_json(const Eigen::Matrix3d& millimetre_covariance) {
+  const Eigen::Vector3d to_si(1e-3, 1e-3, 1.0);
+  Json values = Json::array();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) values.push_back(millimetre_covariance(r, c) * to_si[r] * to_si[c]);
+  return values;
 }
 
 Json poses_json(std::uint64_t ns, const std::vector<world::Pose2D>& poses) {
@@ -117,7 +129,10 @@ class SnapshotStreamSource final : public StreamSource {
       }
       if (wants(kDetections)) add(kDetections, detections_json(ns, snapshot->detections));
       if (wants(kPoseEstimate) && snapshot->pose_estimate) {
-        add(kPoseEstimate, {{"timestamp", time_json(ns)}, {"frame_id", "field"}, {"pose", pose_json(*snapshot->pose_estimate)}});
+        add(kPoseEstimate, {{"timestamp", time_json(ns)},
+                            {"frame_id", "field"},
+                            {"pose", pose_json(snapshot->pose_estimate->mean)},
+                            {"covariance", covariance_json(snapshot->pose_estimate->covariance)}});
       }
       if (wants(kTruePose) && snapshot->true_pose) {
         add(kTruePose, {{"timestamp", time_json(ns)}, {"frame_id", "field"}, {"pose", pose_json(*snapshot->true_pose)}});

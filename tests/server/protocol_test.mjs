@@ -107,6 +107,41 @@ test("subscribed channels deliver decodable messages with nanosecond timestamps;
   }
 });
 
+test("detections, the pose estimate with its covariance and the particles come from the localizing loop", async () => {
+  const { client, state } = connect();
+  try {
+    await eventually(() => state.channels.size > 0, { what: "advertise" });
+    const detections = client.subscribe(state.channels.get("/vision/detections").id);
+    const estimate = client.subscribe(state.channels.get("/localization/pose").id);
+    const particles = client.subscribe(state.channels.get("/localization/particles").id);
+    const truth = client.subscribe(state.channels.get("/simulation/true_pose").id);
+    // The head sweeps over the field: within a few seconds some frame sees a beacon or a goal.
+    const seen = await eventually(() => state.messages.get(detections)?.find((m) => m.payload.points.length > 0),
+                                  { what: "a frame with a detection box", timeoutMs: 30000 });
+    const box = seen.payload.points[0];
+    assert.equal(box.type, 2, "a LINE_LOOP");
+    assert.equal(box.points.length, 4);
+    assert.ok(box.points.every((p) => p.x >= 0 && p.x <= 208 && p.y >= 0 && p.y <= 160), "inside the 208 × 160 frame");
+    assert.equal(seen.payload.texts.length, seen.payload.points.length);
+    assert.match(seen.payload.texts[0].text, /^(beacon|goal|ball)/);
+
+    await eventually(() => (state.messages.get(particles)?.length ?? 0) > 0 && (state.messages.get(truth)?.length ?? 0) > 0,
+                     { what: "particles and the true pose" });
+    const cloud = state.messages.get(particles).at(-1).payload.poses;
+    assert.ok(cloud.length > 10 && cloud.length <= 200, `a subsample of at most 200 particles, got ${cloud.length}`);
+    const last = state.messages.get(estimate).at(-1).payload;
+    assert.equal(last.covariance.length, 9);
+    assert.ok(last.covariance[0] > 0 && last.covariance[4] > 0 && last.covariance[8] > 0, "positive variances");
+    assert.ok(Math.abs(last.covariance[1] - last.covariance[3]) < 1e-12, "symmetric");
+    // The filter started at the scenario's start pose and keeps the robot within half a metre (metres here).
+    const t = state.messages.get(truth).at(-1).payload.pose.position;
+    const error = Math.hypot(last.pose.position.x - t.x, last.pose.position.y - t.y);
+    assert.ok(error < 0.5, `estimate within 0.5 m of the true pose, off by ${error.toFixed(3)} m`);
+  } finally {
+    client.close();
+  }
+});
+
 test("bad client messages get a status, not a disconnect", async () => {
   {
     const raw = new WebSocket(`ws://127.0.0.1:${daemon.wsPort}/`, ["foxglove.websocket.v1"]);

@@ -27,6 +27,20 @@ test("status reports the simulated source running at the camera's rate from the 
   assert.equal(status.stream_port, daemon.wsPort);
 });
 
+test("status carries the particle filter's estimate with its spread, near the true pose", async () => {
+  const status = await eventually(async () => {
+    const s = await json(await get("/api/v1/status"));
+    return s.frame > 90 && s.pose_estimate ? s : null;
+  }, { what: "90 frames with an estimate" });
+  const { pose_estimate: estimate, true_pose: truth } = status;
+  for (const key of ["sd_x_mm", "sd_y_mm", "sd_theta_rad"]) assert.ok(estimate[key] > 0, `${key} positive`);
+  assert.equal(estimate.covariance.length, 3);
+  assert.ok(Math.abs(estimate.covariance[0][0] - estimate.sd_x_mm ** 2) < 1e-6 * estimate.covariance[0][0]);
+  const error = Math.hypot(estimate.x_mm - truth.x_mm, estimate.y_mm - truth.y_mm);
+  assert.ok(error < 500, `estimate within 500 mm of the true pose, off by ${error.toFixed(0)} mm`);
+  assert.ok(status.stage_ms.vision_localization > 0, "the localizing step is timed");
+});
+
 test("the baseline illumination is listed, in use, with a model for every field color it saw", async () => {
   const { illuminations } = await json(await get("/api/v1/illuminations"));
   assert.equal(illuminations.length, 1);
@@ -129,7 +143,7 @@ test("metrics are Prometheus text with the loop, stages, decisions and clients",
   const response = await get("/metrics");
   assert.equal(response.status, 200);
   const text = await response.text();
-  for (const name of ["autocolor_loop_frames_total", "autocolor_loop_rate_hz", 'autocolor_stage_seconds_sum{stage="segmentation"}',
+  for (const name of ["autocolor_loop_frames_total", "autocolor_loop_rate_hz", 'autocolor_stage_seconds_sum{stage="vision_localization"}',
                       'autocolor_illumination_decisions_total{decision="stay"}', "autocolor_stream_clients"]) {
     assert.ok(text.includes(name), name);
   }

@@ -12,6 +12,7 @@ const fieldMap = new FieldMap($("field"));
 const plot = new JsDistancePlot($("js-plot"));
 let lastEvent = 0;
 let inUseId = null;
+let lastLighting = null;  // {lux, cct_k} from the last status, for the lighting presets
 
 // What the browser test reads: frames shown and plot points so far.
 window.autocolor = { camera, plot };
@@ -30,11 +31,15 @@ async function refreshStatus() {
     $("map-origin").textContent = status.color_map_origin ?? "";
     const current = status.current_illumination;
     inUseId = current ? current.id : null;
+    lastLighting = status.lighting ?? null;
     const light = status.lighting ? ` · light ${status.lighting.lux.toFixed(0)} lux, ${status.lighting.cct_k.toFixed(0)} K` : "";
     $("current-illumination").textContent = (current ? `in use: ${current.name} (id ${current.id})` : "no illumination in use") + light;
     const pose = status.pose_estimate;
-    $("pose-text").textContent = pose ? `estimate x ${pose.x_mm.toFixed(0)} mm, y ${pose.y_mm.toFixed(0)} mm, θ ${(pose.theta_rad * 180 / Math.PI).toFixed(0)}°`
-                                      : "no pose estimate (localization not running)";
+    const degrees = (radians) => (radians * 180 / Math.PI).toFixed(0);
+    $("pose-text").textContent = pose
+      ? `estimate x ${pose.x_mm.toFixed(0)} ± ${pose.sd_x_mm.toFixed(0)} mm, y ${pose.y_mm.toFixed(0)} ± ${pose.sd_y_mm.toFixed(0)} mm, ` +
+        `θ ${degrees(pose.theta_rad)} ± ${degrees(pose.sd_theta_rad)}° · ${status.detections ?? 0} objects seen`
+      : "no pose estimate yet";
     return status;
   } catch (error) {
     $("source").textContent = `daemon unreachable: ${error.message}`;
@@ -54,7 +59,13 @@ async function refreshIlluminations() {
     link.href = `/api/v1/illuminations/${entry.id}/export`;
     link.download = `illumination-${entry.id}.json`;
     link.textContent = "export";
-    exportCell.append(link);
+    const use = document.createElement("button");
+    use.textContent = "use";
+    use.disabled = entry.in_use;
+    use.addEventListener("click", async () => {
+      try { await post(`/illuminations/${entry.id}/use`, {}); } catch (error) { alert(error.message); }
+    });
+    exportCell.append(link, " ", use);
     row.append(cell(entry.id), cell(entry.name), cell(entry.learned_how), cell(entry.colors.map((c) => c.label).join(", ")), exportCell);
     return row;
   }));
@@ -99,6 +110,21 @@ $("relearn").addEventListener("click", async () => {
   }
 });
 
+// One-click changes for watching the robot adapt, relative to the light of the moment.
+const LIGHTING_PRESETS = {
+  dim: (l) => ({ lux: Math.max(10, l.lux / 2), cct: l.cct_k, mode: "step" }),
+  brighten: (l) => ({ lux: Math.min(100000, l.lux * 2), cct: l.cct_k, mode: "step" }),
+  tungsten: (l) => ({ lux: l.lux, cct: 2800, mode: "step" }),
+  daylight: (l) => ({ lux: l.lux, cct: 6500, mode: "step" }),
+  "slow-ramp": (l) => ({ lux: Math.max(10, l.lux * 0.6), cct: Math.max(1500, l.cct_k - 600), mode: "ramp", duration_s: 20 }),
+};
+for (const button of $("lighting-presets").querySelectorAll("button")) {
+  button.addEventListener("click", async () => {
+    if (!lastLighting) return;
+    try { await post("/lighting", LIGHTING_PRESETS[button.dataset.preset](lastLighting)); } catch (error) { alert(error.message); }
+  });
+}
+
 $("lighting").addEventListener("submit", async (event) => {
   event.preventDefault();
   const form = new FormData(event.target);
@@ -109,7 +135,7 @@ $("lighting").addEventListener("submit", async (event) => {
 
 async function start() {
   const status = await refreshStatus();
-  if (status?.simulated) fieldMap.setField(await get("/field"));
+  try { fieldMap.setField(await get("/field")); } catch { /* a source without a field: no map */ }
   const host = location.hostname.includes(":") ? `[${location.hostname}]` : location.hostname;
   const url = `ws://${host}:${status?.stream_port ?? 8765}/${token ? `?token=${encodeURIComponent(token)}` : ""}`;
   new FoxgloveConnection(url, {
