@@ -35,6 +35,12 @@ color::GaussianModel merge(const color::GaussianModel& old_model, const color::G
   return merged;
 }
 
+const KnownIllumination& checked_current(const std::vector<KnownIllumination>& known, std::size_t current) {
+  if (current >= known.size())
+    throw std::invalid_argument("IlluminationAdapter: the current illumination must index the known ones");
+  return known[current];
+}
+
 }  // namespace
 
 const char* adapt_mode_name(AdaptMode mode) {
@@ -75,10 +81,7 @@ IlluminationAdapter::IlluminationAdapter(std::vector<KnownIllumination> known, s
       learner_(learner),
       known_(std::move(known)),
       current_(current),
-      map_(known_.empty() || current >= known_.size() ? throw std::invalid_argument(
-                                                            "IlluminationAdapter: the current illumination must "
-                                                            "index the known ones")
-                                                      : known_[current].map),
+      map_(checked_current(known_, current).map),
       detector_(options.minor),
       next_test_s_(0) {
   if (const std::string error = options_.validation_error(); !error.empty())
@@ -92,11 +95,21 @@ AdaptationStep IlluminationAdapter::observe(const color::YccImage& frame, const 
   map_changed_ = false;
   tested_ = false;
   if (adapts_minor(options_.mode)) {
-    // Copy: minor_update() consumes the detector's state the span refers to.
+    // Copied: consume() clears the detector's list the span refers to.
     std::array<FieldColor, color::kFieldColorCount> changed{};
     std::size_t count = 0;
     for (FieldColor color : detector_.observe(frame, labels, objects)) changed[count++] = color;
-    for (std::size_t i = 0; i < count; ++i) minor_update(changed[i], frame, time_s);
+    for (std::size_t i = 0; i < count; ++i) {
+      const ColorChangeState state = detector_.state(changed[i]);
+      if (auto event = minor_update(changed[i], detector_.samples(changed[i]), frame, time_s)) {
+        event->ratio_share = state.last_ratio_share;
+        event->message = format("minor update of %s: %d of %d frames below threshold, %zu pixels merged",
+                                std::string(color::name_of(changed[i])).c_str(), state.frames_below,
+                                state.frames_in_window, event->samples);
+        events_.push_back(std::move(*event));
+      }
+      detector_.consume(changed[i]);
+    }
   }
   if (adapts_major(options_.mode) && time_s >= next_test_s_) {
     next_test_s_ = time_s + options_.test_period_s;
@@ -105,15 +118,13 @@ AdaptationStep IlluminationAdapter::observe(const color::YccImage& frame, const 
   return {events_, tested_ ? &test_ : nullptr, map_changed_};
 }
 
-void IlluminationAdapter::minor_update(FieldColor color, const color::YccImage& frame, double time_s) {
-  const std::span<const cv::Vec3b> samples = detector_.samples(color);
+std::optional<AdaptationEvent> IlluminationAdapter::minor_update(FieldColor color, std::span<const cv::Vec3b> samples,
+                                                                 const color::YccImage& frame, double time_s) {
+  if (samples.size() < 2) throw std::invalid_argument("minor_update: needs at least 2 pixels");
   std::vector<color::LabelledModel> models = map_.models();
   const auto model = std::find_if(models.begin(), models.end(),
                                   [&](const color::LabelledModel& m) { return m.label == color::label_of(color); });
-  if (model == models.end()) {  // a color the map has no model for cannot drift
-    detector_.consume(color);
-    return;
-  }
+  if (model == models.end()) return std::nullopt;  // a color the map has no model for cannot drift
   std::visit(
       [&](auto& old_model) {
         using Model = std::decay_t<decltype(old_model)>;
@@ -141,21 +152,17 @@ void IlluminationAdapter::minor_update(FieldColor color, const color::YccImage& 
   if (!tracked_) tracked_ = known_[current_].statistics;
   const illumination::RgPdf pdf = illumination::rg_histogram(frame).pdf();
   if (!pdf.empty()) tracked_->add(pdf);
+  ++minor_updates_;
 
-  const ColorChangeState& state = detector_.state(color);
   AdaptationEvent event;
   event.kind = AdaptationEventKind::kMinorUpdate;
   event.time_s = time_s;
   event.from = event.to = current_;
   event.color = color;
-  event.ratio_share = state.last_ratio_share;
   event.samples = samples.size();
-  event.message = format("minor update of %s: %d of %d frames below threshold, %zu pixels merged",
-                         std::string(color::name_of(color)).c_str(), state.frames_below, state.frames_in_window,
+  event.message = format("minor update of %s: %zu pixels merged", std::string(color::name_of(color)).c_str(),
                          samples.size());
-  events_.push_back(std::move(event));
-  ++minor_updates_;
-  detector_.consume(color);
+  return event;
 }
 
 void IlluminationAdapter::adopt(std::size_t index) {
@@ -182,27 +189,30 @@ void IlluminationAdapter::test_illumination(const color::YccImage& frame, double
   const IlluminationAction action = test_.decision.action;
   if (action == IlluminationAction::kStay || action == IlluminationAction::kStayWithTracked) {
     // Within range of the current light (or Ê): the map in use, minor revisions included, stays.
-    pending_.reset();
     pending_count_ = 0;
+    switch_candidate_.reset();
     test_.agreeing_tests = 0;
     reported_unlearned_ = false;
     return;
   }
-  const std::pair proposal{action, test_.decision.illumination};
-  pending_count_ = pending_ == proposal ? pending_count_ + 1 : 1;
-  pending_ = proposal;
+  // Any test away from the current light counts towards confirming a change; what it is decides the last test,
+  // except that a known light within range in one of the agreeing tests is preferred to learning a new one
+  // (a frame near a bound flips between the two; learning is the expensive mistake).
+  ++pending_count_;
+  if (action == IlluminationAction::kSwitch) switch_candidate_ = test_.decision.illumination;
   test_.agreeing_tests = pending_count_;
   if (pending_count_ < options_.confirm_tests) return;
-  pending_.reset();
+  const std::optional<std::size_t> switch_to = switch_candidate_;
   pending_count_ = 0;
+  switch_candidate_.reset();
   test_.acted = true;
 
   const std::size_t from = current_;
   AdaptationEvent event;
   event.time_s = time_s;
   event.from = from;
-  if (action == IlluminationAction::kSwitch) {
-    adopt(test_.decision.illumination);
+  if (switch_to) {
+    adopt(*switch_to);
     event.kind = AdaptationEventKind::kSwitch;
     event.to = current_;
     event.message = format("switched from '%s' to '%s' (dAvg %.4f within its bound %.4f)", known_[from].name.c_str(),

@@ -48,8 +48,9 @@ enum class GaussianMergeCovariance {
 struct IlluminationAdapterOptions {
   AdaptMode mode = AdaptMode::Both;
   double test_period_s = 0.5;  // time_th of Algorithm 1
-  // A switch or a new illumination is acted on only after this many consecutive tests agree (the paper's
-  // "additional time being used to ensure that a change in illumination did occur").
+  // A switch or a new illumination is acted on only after this many consecutive tests find the light out of
+  // the current one's range (the paper's "additional time being used to ensure that a change in illumination
+  // did occur"); a known light that fitted any of them is switched to rather than a new one learned.
   int confirm_tests = 2;
   MinorChangeOptions minor;
   GaussianMergeCovariance gaussian_covariance = GaussianMergeCovariance::kMomentMatched;
@@ -86,7 +87,7 @@ struct IlluminationTestRecord {
   double time_s = 0;
   std::size_t current = 0;  // before the decision
   illumination::IlluminationDecision decision;
-  int agreeing_tests = 0;   // consecutive tests proposing this same change (0 for a stay)
+  int agreeing_tests = 0;   // consecutive tests out of the current light's range, this one included (0: a stay)
   bool acted = false;       // the change was confirmed and carried out
 };
 
@@ -119,6 +120,12 @@ class IlluminationAdapter {
   AdaptationStep observe(const color::YccImage& frame, const color::LabelImage& labels,
                          const vision::FrameObjects& objects, double time_s);
 
+  // minorUpdate() of Algorithm 1 line 8 on given pixels: merges a model of `samples` (>= 2) into `color`'s
+  // model (eq. 5 / eq. 6), rebuilds the map and revises Ê with `frame`. observe() calls it with the
+  // detector's pixels; a color the map has no model for is left alone (nullopt).
+  std::optional<AdaptationEvent> minor_update(FieldColor color, std::span<const cv::Vec3b> samples,
+                                              const color::YccImage& frame, double time_s);
+
   const color::ColorMap& map() const { return map_; }
   std::span<const KnownIllumination> known() const { return known_; }
   std::size_t current() const { return current_; }
@@ -129,7 +136,6 @@ class IlluminationAdapter {
   std::size_t minor_updates() const { return minor_updates_; }
 
  private:
-  void minor_update(FieldColor color, const color::YccImage& frame, double time_s);
   void test_illumination(const color::YccImage& frame, double time_s);
   void adopt(std::size_t index);
 
@@ -143,9 +149,9 @@ class IlluminationAdapter {
   double next_test_s_;
   bool tested_ = false;
   IlluminationTestRecord test_;
-  // The change the last tests proposed and how many in a row did.
-  std::optional<std::pair<illumination::IlluminationAction, std::size_t>> pending_;
+  // Consecutive tests out of the current light's range, and the latest known light one of them fitted.
   int pending_count_ = 0;
+  std::optional<std::size_t> switch_candidate_;
   bool reported_unlearned_ = false;  // a failed learning is reported once until the light matches again
   std::vector<AdaptationEvent> events_;
   bool map_changed_ = false;

@@ -1,0 +1,65 @@
+// The adaptation experiments, small and seeded, on the simulated robot (full runs: docs/results-adaptation.md).
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "robot/scenario/scenario.hpp"
+#include "server/cli/experiments/table2_experiment.hpp"
+#include "server/cli/experiments/table3_experiment.hpp"
+
+namespace autocolor::experiments {
+namespace {
+
+const scenario::Scenario& default_scenario() {
+  static const scenario::Scenario scenario =
+      scenario::load_scenario(std::filesystem::path(AUTOCOLOR_SCENARIO_DIR) / "default.json");
+  return scenario;
+}
+
+// Table II with one illuminant, two objects, one trial: the slow dimming is not a major change, costs the map
+// its objects without Adapt_minor, and Adapt_minor keeps the measurements at constant-light accuracy.
+TEST(Table2, AdaptMinorKeepsTheMeasurementsUnderASlowChange) {
+  Table2Options options;
+  options.trials = 1;
+  options.seed = 5;
+  options.illuminants = {default_slow_changes()[1]};
+  options.objects = {"beacon-pink-yellow", "goal-blue"};
+  const Table2Result result = run_table2_experiment(default_scenario(), options);
+  ASSERT_EQ(result.rows.size(), 2u);
+  const Table2Row& none = result.rows[0];
+  const Table2Row& minor = result.rows[1];
+  EXPECT_EQ(none.mode, agent::AdaptMode::Major);
+  EXPECT_EQ(none.major_detections, 0);  // Detect_major does not catch it
+  EXPECT_EQ(minor.major_detections, 0);
+  EXPECT_GT(minor.minor_updates, 0);
+  EXPECT_EQ(minor.undetected_trials, 0);
+  EXPECT_LE(minor.dist_err_mm.mean, 40);
+  EXPECT_GT(minor.segmentation.mean, none.segmentation.mean + 0.05);
+  EXPECT_GT(none.dist_err_mm.mean + 1000 * none.undetected_trials, 3 * minor.dist_err_mm.mean);
+}
+
+// Table III's sudden change with one illuminant and one trial: with Adapt_major the robot switches to the
+// light's learned map and reaches the ball; with Adapt_minor alone it does not, or takes far longer.
+TEST(Table3, ASuddenChangeNeedsAdaptMajor) {
+  Table3Options options;
+  options.trials = 1;
+  options.seed = 3;
+  options.illuminants = {default_table3_illuminants()[0]};
+  options.conditions = {{LightChange::Constant, agent::AdaptMode::None},
+                        {LightChange::Sudden, agent::AdaptMode::Minor},
+                        {LightChange::Sudden, agent::AdaptMode::Both}};
+  options.time_limit_s = 40;
+  const Table3Result result = run_table3_experiment(default_scenario(), options);
+  ASSERT_EQ(result.rows.size(), 3u);
+  const Table3Row& constant = result.rows[0];
+  const Table3Row& minor = result.rows[1];
+  const Table3Row& both = result.rows[2];
+  EXPECT_EQ(constant.fails, 0);
+  EXPECT_EQ(both.fails, 0);
+  EXPECT_GE(both.switches, 1);
+  EXPECT_LE(both.time_s.mean, 1.5 * constant.time_s.mean);
+  EXPECT_TRUE(minor.fails == 1 || minor.time_s.mean > 2 * both.time_s.mean);
+}
+
+}  // namespace
+}  // namespace autocolor::experiments
