@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "server/cli/colormap_command.hpp"
+#include "server/cli/experiment_command.hpp"
 #include "server/cli/models_command.hpp"
 #include "server/cli/plan_command.hpp"
 #include "server/cli/serve_command.hpp"
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   autocolor::cli::add_colormap_command(app);
   autocolor::cli::add_plan_command(app);
   autocolor::cli::add_models_command(app);
+  autocolor::cli::add_experiment_command(app);
   // Every command's errors end here: one line on stderr, exit code 2, never a stack trace.
   try {
     app.parse(argc, argv);
