@@ -487,6 +487,14 @@ struct HttpApi::Impl {
 HttpApi::HttpApi(const HttpOptions& options, ApiContext context) : impl_(std::make_unique<Impl>(options, context)) {
   impl_->routes();
   auto& server = impl_->server;
+  // cpp-httplib holds a pool thread for each keep-alive connection until it closes. Its defaults (8 threads,
+  // 5 requests per connection, 5 s idle timeout) made a client with more connections wait up to seconds for a
+  // thread (p99 1.1 s at 200 requests/s); idle threads are cheap, so: many of them, long-lived connections, and
+  // a short idle timeout that hands a thread back soon.
+  constexpr std::size_t kHttpThreads = 32;
+  server.new_task_queue = [] { return new httplib::ThreadPool(kHttpThreads); };
+  server.set_keep_alive_max_count(1000);
+  server.set_keep_alive_timeout(1);
   impl_->port = options.port == 0 ? server.bind_to_any_port(options.address)
                                   : (server.bind_to_port(options.address, options.port) ? options.port : -1);
   if (impl_->port <= 0) {

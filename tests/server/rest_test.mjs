@@ -119,6 +119,25 @@ test("learn returns 202 with a job whose progress rises to a stored illumination
   assert.equal(jobs[0].id, job.id);
 });
 
+test("a stored illumination is put in use by hand; an unknown one is 404", async () => {
+  const { illuminations } = await json(await get("/api/v1/illuminations"));
+  const other = illuminations.find((i) => !i.in_use);
+  const response = await post(`/api/v1/illuminations/${other.id}/use`, {});
+  assert.equal(response.status, 202);
+  assert.deepEqual((await json(response)).illumination, { id: other.id, name: other.name });
+  // The loop applies it before its next frame and says so (its own test may later switch away if the light differs).
+  await eventually(async () => {
+    const { events } = await json(await get("/api/v1/events"));
+    return events.find((e) => e.message === `using illumination '${other.name}': chosen by hand over REST`);
+  }, { what: "the hand switch in the event log" });
+  assert.equal((await post("/api/v1/illuminations/999/use", {})).status, 404);
+  // Back to the one learned for the light of the moment, which the loop's own test keeps.
+  const original = illuminations.find((i) => i.in_use);
+  assert.equal((await post(`/api/v1/illuminations/${original.id}/use`, {})).status, 202);
+  await eventually(async () => (await json(await get("/api/v1/status"))).current_illumination?.id === original.id,
+                   { what: "the original illumination back in use" });
+});
+
 test("export, import under a new name, delete; the one in use cannot be deleted", async () => {
   const { illuminations } = await json(await get("/api/v1/illuminations"));
   const inUse = illuminations.find((i) => i.in_use);
