@@ -1,4 +1,5 @@
 // The adaptation experiments, small and seeded, on the simulated robot (full runs: docs/results-adaptation.md).
+#include <cstdio>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -26,6 +27,13 @@ TEST(Table2, AdaptMinorKeepsTheMeasurementsUnderASlowChange) {
   options.objects = {"beacon-pink-yellow", "goal-blue"};
   const Table2Result result = run_table2_experiment(default_scenario(), options);
   ASSERT_EQ(result.rows.size(), 2u);
+  for (const Table2Row& row : result.rows)
+    std::printf("%s: dist %.1f +- %.1f mm, angle %.2f deg, segmentation %.3f, %d undetected, %d minor, %d major\n",
+                agent::adapt_mode_name(row.mode), row.dist_err_mm.mean, row.dist_err_mm.sd, row.ang_err_deg.mean,
+                row.segmentation.mean, row.undetected_trials, row.minor_updates, row.major_detections);
+  for (const Table2Trial& trial : result.trials)
+    std::printf("  %s %s: %d/%d frames detected, dist %.1f, seg %.3f\n", agent::adapt_mode_name(trial.mode),
+                trial.object.c_str(), trial.detected_frames, trial.frames, trial.dist_err_mm, trial.segmentation);
   const Table2Row& none = result.rows[0];
   const Table2Row& minor = result.rows[1];
   EXPECT_EQ(none.mode, agent::AdaptMode::Major);

@@ -1,0 +1,39 @@
+#pragma once
+// What the adaptation experiments (Tables II, III, a light never met) share: the illuminations the robot knows
+// beforehand — the paper's hand-labelled baseline, here a map trained on the simulator's ground-truth labels of
+// 30 frames at random poses (as the localize experiment's baseline) with those frames' (r, g) histograms — and
+// the measures taken on every frame.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/agent/illumination_adapter.hpp"
+#include "core/color/training.hpp"
+#include "robot/scenario/scenario.hpp"
+#include "robot/sim/simulated_robot.hpp"
+#include "server/cli/experiments/localize_experiment.hpp"
+
+namespace autocolor::experiments {
+
+inline constexpr int kBaselineFrames = 30;
+
+// Trains the baseline map and the statistics of `lighting` from `frames` labelled frames at random poses.
+// Randomness only from `seed`.
+agent::KnownIllumination baseline_illumination(const scenario::Scenario& scenario, const scenario::Lighting& lighting,
+                                               std::string name, std::uint64_t seed, int frames = kBaselineFrames);
+
+// Labelled frames at random poses and head angles over the playing area (the `sim dataset` distribution).
+std::vector<color::LabelledFrame> random_labelled_frames(const scenario::Scenario& scenario,
+                                                         const scenario::Lighting& lighting, int count,
+                                                         std::uint64_t seed);
+
+// Share of the frame's ground-truth labelled pixels (field colors) that `labels` gets right.
+double segmentation_accuracy(const color::LabelImage& labels, const color::LabelImage& truth);
+
+// A scenario whose light follows `schedule`.
+scenario::Scenario with_lighting(scenario::Scenario scenario, scenario::LightingSchedule schedule);
+
+std::string lighting_name(const scenario::Lighting& lighting);
+
+}  // namespace autocolor::experiments

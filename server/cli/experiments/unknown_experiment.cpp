@@ -1,0 +1,143 @@
+#include "server/cli/experiments/unknown_experiment.hpp"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "core/agent/localizing_robot.hpp"
+#include "core/learning/localizing_tracker.hpp"
+#include "server/cli/experiments/adaptation_setup.hpp"
+
+namespace autocolor::experiments {
+
+using color::FieldColor;
+
+std::string UnknownLightOptions::validation_error() const {
+  if (!(change_at_s > 0 && known_returns_at_s > change_at_s && unknown_returns_at_s > known_returns_at_s &&
+        end_s > unknown_returns_at_s))
+    return "the light's times must increase: change_at_s < known_returns_at_s < unknown_returns_at_s < end_s";
+  if (evaluation_frames < 1) return "evaluation_frames must be >= 1";
+  if (const std::string error = session.validation_error(); !error.empty()) return "session: " + error;
+  return adapter.validation_error();
+}
+
+namespace {
+
+// The learning plan: each moving color from 1.1 m in front of an object that shows it, towards the field's
+// centre; yellow first (from its goal), then pink from the beacon whose other band is yellow (anchored by it),
+// then blue. A structure-derived plan (as the heuristic sequences of the paper's [7]): the planner of
+// Algorithm 2 needs the trained motion error and feasibility models, which this experiment does not train.
+std::vector<learning::LearningStep> structure_plan(const world::FieldStructure& field) {
+  const auto in_front = [](const world::FieldObject* object, FieldColor color) {
+    if (!object) throw std::invalid_argument("unknown-light experiment: the scenario lacks a default-field object");
+    const Eigen::Vector2d towards_centre = -object->position.normalized();
+    const Eigen::Vector2d at = object->position + 1100 * towards_centre;
+    return learning::LearningStep{{at.x(), at.y(), std::atan2(-towards_centre.y(), -towards_centre.x())}, color};
+  };
+  return {in_front(field.find("goal-yellow"), FieldColor::Yellow),
+          in_front(field.find("beacon-pink-yellow"), FieldColor::Pink),
+          in_front(field.find("beacon-pink-blue"), FieldColor::Blue)};
+}
+
+// Algorithm 1 lines 26–27 through the learning session on the same robot.
+class SessionLearner final : public agent::IlluminationLearner {
+ public:
+  SessionLearner(agent::LocalizingRobot& localizer, const world::FieldStructure& field,
+                 const learning::SessionOptions& options, std::mt19937_64& rng)
+      : localizer_(localizer), field_(field), options_(options), rng_(rng), plan_(structure_plan(field)) {}
+
+  std::optional<agent::KnownIllumination> learn_new_illumination(double time_s, std::size_t index) override {
+    ++calls;
+    learning::LocalizingTracker tracker(localizer_, rng_);
+    const learning::SessionResult result = learning::run_learning_session(
+        localizer_.robot(), field_, localizer_.believed_pose(), plan_, tracker, options_, rng_);
+    learn_s = localizer_.robot().now() - time_s;
+    if (!result.colors.map() || result.illumination_histograms.size() < illumination::IlluminationModel::kMinHistograms) {
+      message = "the session learned no map or too few histograms";
+      return std::nullopt;
+    }
+    for (const learning::StepOutcome& step : result.steps)
+      if (!step.learned) message += std::string(color::name_of(step.color)) + ": " + step.message + "; ";
+    return agent::KnownIllumination{"learned #" + std::to_string(index), *result.colors.map(),
+                                    illumination::IlluminationModel(result.illumination_histograms)};
+  }
+
+  int calls = 0;
+  double learn_s = 0;
+  std::string message;
+
+ private:
+  agent::LocalizingRobot& localizer_;
+  const world::FieldStructure& field_;
+  learning::SessionOptions options_;
+  std::mt19937_64& rng_;
+  std::vector<learning::LearningStep> plan_;
+};
+
+double mean_accuracy(const color::ColorMap& map, const std::vector<color::LabelledFrame>& frames) {
+  double sum = 0;
+  for (const color::LabelledFrame& frame : frames) sum += segmentation_accuracy(map.apply(frame.image), frame.labels);
+  return sum / static_cast<double>(frames.size());
+}
+
+}  // namespace
+
+UnknownLightResult run_unknown_light_experiment(const scenario::Scenario& base, const UnknownLightOptions& options) {
+  if (const std::string error = options.validation_error(); !error.empty())
+    throw std::invalid_argument("unknown-light experiment: " + error);
+  std::mt19937_64 master(options.seed);
+  agent::KnownIllumination known =
+      baseline_illumination(base, options.known, "known: " + lighting_name(options.known), master());
+  const color::ColorMap known_map = known.map;
+
+  using scenario::Transition;
+  scenario::Scenario scenario = with_lighting(
+      base, scenario::LightingSchedule({{0, options.known, Transition::Step},
+                                        {options.change_at_s, options.unknown, Transition::Step},
+                                        {options.known_returns_at_s, options.known, Transition::Step},
+                                        {options.unknown_returns_at_s, options.unknown, Transition::Step}}));
+  sim::SimulatedRobotOptions robot_options;
+  robot_options.seed = master();
+  sim::SimulatedRobot robot(scenario, robot_options);
+  std::mt19937_64 rng(master());
+  agent::LocalizingRobot localizer(robot, base.field);
+  localizer.start_at(scenario.start_poses.front(), rng);
+  SessionLearner learner(localizer, base.field, options.session, rng);
+  agent::IlluminationAdapter adapter({std::move(known)}, 0, options.adapter, &learner);
+
+  UnknownLightResult result;
+  while (robot.now() < options.end_s) {
+    robot.set_head(options.scan.at(robot.now()));
+    const agent::LocalizedFrame* step = localizer.step(&adapter.map(), rng);
+    if (!step) throw std::logic_error("the simulated robot's camera ended");  // it never does: a bug
+    const double time_s = step->frame.time_s;
+    const agent::AdaptationStep adapted =
+        adapter.observe(step->frame.image, localizer.vision().labels(), *step->objects, time_s);
+    for (const agent::AdaptationEvent& event : adapted.events) {
+      result.events.push_back(event);
+      if (event.kind == agent::AdaptationEventKind::kNewIllumination && !result.detected) {
+        result.detected = true;
+        result.detect_s = time_s - options.change_at_s;
+      }
+      if (event.kind == agent::AdaptationEventKind::kLearned) result.learned = true;
+      if (event.kind == agent::AdaptationEventKind::kSwitch && time_s >= options.known_returns_at_s) {
+        if (time_s < options.unknown_returns_at_s && event.to == 0) result.recognised_known_again = true;
+        if (time_s >= options.unknown_returns_at_s && event.to == 1) result.recognised_unknown_again = true;
+      }
+    }
+  }
+  result.learnings = learner.calls;
+  result.learn_s = learner.learn_s;
+  result.learn_message = learner.message;
+  result.illuminations = adapter.known().size();
+
+  const std::vector<color::LabelledFrame> frames =
+      random_labelled_frames(base, options.unknown, options.evaluation_frames, master());
+  result.accuracy_known_map = mean_accuracy(known_map, frames);
+  if (adapter.known().size() > 1) result.accuracy_learned = mean_accuracy(adapter.known()[1].map, frames);
+  result.accuracy_baseline =
+      mean_accuracy(baseline_illumination(base, options.unknown, "baseline", master()).map, frames);
+  return result;
+}
+
+}  // namespace autocolor::experiments
