@@ -23,7 +23,7 @@ after(async () => {
   await daemon?.stop();
 });
 
-test("the dashboard shows live images, plot points and a relearn job's progress", { timeout: 120000 }, async () => {
+test("the dashboard shows live images, plot points, the estimate, a lighting preset and a relearn job's progress", { timeout: 120000 }, async () => {
   const page = await browser.newPage();
   const errors = [];
   page.on("pageerror", (error) => errors.push(error.message));
@@ -40,6 +40,11 @@ test("the dashboard shows live images, plot points and a relearn job's progress"
   assert.notEqual(await pixels(), first, "the camera image changes");
 
   await page.waitForFunction(() => window.autocolor.plot.points >= 3 && document.querySelector("#js-plot .u-over"), null, { timeout: 20000 });
+
+  // The particle filter's estimate with its spread, and a lighting preset that halves the light.
+  await page.waitForFunction(() => /estimate x -?\d+ ± \d+ mm/.test(document.getElementById("pose-text").textContent), null, { timeout: 20000 });
+  await page.click('#lighting-presets button[data-preset="dim"]');
+  await page.waitForFunction(() => /light 500 lux, 3500 K/.test(document.getElementById("current-illumination").textContent), null, { timeout: 20000 });
 
   await page.waitForFunction(() => document.querySelectorAll("#illuminations tbody tr").length === 1, null, { timeout: 10000 });
   await page.click("#relearn");
