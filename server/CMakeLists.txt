@@ -14,3 +14,6 @@ target_link_libraries(autocolor PRIVATE autocolor::planner_training)
 add_subdirectory(cli/experiments)
 target_sources(autocolor PRIVATE cli/experiment_command.cpp cli/experiments/localize.cpp)
 target_link_libraries(autocolor PRIVATE autocolor::experiments)
+target_sources(autocolor PRIVATE cli/experiments/adaptation_json.cpp cli/experiments/table2.cpp
+  cli/experiments/table3.cpp cli/experiments/unknown.cpp)
+target_link_libraries(autocolor PRIVATE autocolor::adaptation_experiments)

@@ -2,3 +2,9 @@
 autocolor_library(experiments
   SOURCES localize_experiment.cpp
   PUBLIC autocolor::agent autocolor::sim autocolor::scenario autocolor::color)
+# Tables II, III and a light never met: Algorithm 1 on the simulated robot.
+autocolor_library(adaptation_experiments
+  SOURCES adaptation_setup.cpp table2_experiment.cpp find_object.cpp table3_experiment.cpp
+    unknown_experiment.cpp
+  PUBLIC autocolor::experiments autocolor::agent autocolor::sim autocolor::scenario autocolor::color autocolor::illumination
+    autocolor::learning)
