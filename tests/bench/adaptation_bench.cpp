@@ -5,6 +5,8 @@
 
 #include <random>
 
+#include <opencv2/core.hpp>
+
 #include "core/agent/illumination_adapter.hpp"
 #include "core/color/color_map.hpp"
 #include "core/illumination/rg_histogram.hpp"
