@@ -45,16 +45,20 @@ std::optional<Gaze> choose_gaze(const world::FieldStructure& field, const world:
           render_structure(field, intrinsics, world::camera_pose(body, gaze.head, {}, geometry));
       cv::Mat1b mask = view.mask_of(Surface::part(gaze.object, gaze.band));
       gaze.visible_pixels = cv::countNonZero(mask);
-      // The image shift one sigma of pose error causes at the object's range (small-angle).
+      if (gaze.visible_pixels == 0) continue;
+      // The image shift one sigma of position error causes at the object's range (small-angle); the heading
+      // error the extraction registers away by the known colors around the band.
       const double range = std::max(300.0, to_object.norm());
-      const int margin =
-          has_known_neighbour(object, gaze.band, known)
-              ? options.anchored_margin_px
-              : 1 + static_cast<int>(std::ceil(intrinsics.fx() * (uncertainty.heading_rad + uncertainty.position_mm / range)));
-      if (margin >= intrinsics.width) continue;
-      cv::erode(mask, mask, cv::getStructuringElement(cv::MORPH_RECT, {2 * margin + 1, 3}));
-      gaze.expected_samples = cv::countNonZero(mask);
-      if (gaze.expected_samples > best_score) best_score = gaze.expected_samples, best = gaze;
+      const int margin = has_known_neighbour(object, gaze.band, known)
+                             ? options.anchored_margin_px
+                             : 1 + static_cast<int>(std::ceil(intrinsics.fx() * uncertainty.position_mm / range));
+      if (margin < intrinsics.width) {
+        cv::erode(mask, mask, cv::getStructuringElement(cv::MORPH_RECT, {2 * margin + 1, 3}));
+        gaze.expected_samples = cv::countNonZero(mask);
+      }
+      // Ties (nothing expected to survive the margin anywhere) go to the most visible band: look anyway.
+      const double score = gaze.expected_samples + 1e-6 * gaze.visible_pixels;
+      if (score > best_score) best_score = score, best = gaze;
     }
   }
   return best;

@@ -1,7 +1,8 @@
 #pragma once
 // Where to point the head to learn a color from a pose: at the band of that color expected to give the most
 // samples from the believed pose: its predicted pixels eroded by the margin the extraction will need (small
-// beside a known neighbour band, which anchors the region; else growing with the pose's uncertainty).
+// beside a known neighbour band, which anchors the region; else growing with the position's uncertainty, the
+// heading error being registered away), the most visible band when none is expected to survive.
 
 #include <optional>
 
@@ -25,7 +26,7 @@ struct Gaze {
   double expected_samples = 0;  // after the expected margin
 };
 
-// Nothing when no band of the color can be brought into view. Not for green and white (scanned in place).
+// Nothing when no band of the color is in view with any allowed head angle. Not for green and white (scanned).
 std::optional<Gaze> choose_gaze(const world::FieldStructure& field, const world::CameraIntrinsics& intrinsics,
                                 const world::HeadGeometry& geometry, const world::Pose2D& body,
                                 const PoseUncertainty& uncertainty, FieldColor color, const LearnedColors& known,

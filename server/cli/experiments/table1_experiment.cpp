@@ -1,0 +1,188 @@
+#include "server/cli/experiments/table1_experiment.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <random>
+#include <stdexcept>
+
+#include "core/color/evaluation.hpp"
+#include "core/color/training.hpp"
+#include "core/learning/learning_session.hpp"
+#include "core/planning/baselines.hpp"
+#include "core/planning/sequence_search.hpp"
+#include "robot/sim/frame_simulator.hpp"
+#include "robot/sim/simulated_robot.hpp"
+#include "robot/training/training_phase.hpp"
+
+namespace autocolor::experiments {
+
+std::string Table1Options::validation_error() const {
+  if (starts < 1) return "starts must be >= 1";
+  if (training_moves < 10) return "training_moves must be >= 10";
+  if (eval_frames < 1 || labelled_frames < 1) return "eval_frames and labelled_frames must be >= 1";
+  if (!(min_recall > 0 && min_recall <= 1)) return "min_recall must be in (0, 1]";
+  if (localization_trials < 0 || localization_poses < 1) return "localization_trials must be >= 0, poses >= 1";
+  return {};
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double milliseconds_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+const std::vector<color::FieldColor> kLearnedColors = {color::FieldColor::Green, color::FieldColor::White,
+                                                       color::FieldColor::Pink, color::FieldColor::Yellow,
+                                                       color::FieldColor::Blue};
+
+// Ground-truth frames at random poses and head angles under the light at time 0.
+std::vector<color::LabelledFrame> ground_truth_frames(const scenario::Scenario& scenario, int count, std::uint64_t seed) {
+  sim::FrameSimulator simulator(scenario);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> x(-0.5 * scenario.field.play_length_mm, 0.5 * scenario.field.play_length_mm);
+  std::uniform_real_distribution<double> y(-0.5 * scenario.field.play_width_mm, 0.5 * scenario.field.play_width_mm);
+  std::uniform_real_distribution<double> heading(-std::numbers::pi, std::numbers::pi);
+  std::uniform_real_distribution<double> pan(world::deg_to_rad(-75), world::deg_to_rad(75));
+  std::uniform_real_distribution<double> tilt(world::deg_to_rad(-35), world::deg_to_rad(5));
+  std::vector<color::LabelledFrame> frames;
+  sim::SimulatedFrame frame;
+  for (int i = 0; i < count; ++i) {
+    simulator.render(world::camera_pose({x(rng), y(rng), heading(rng)}, {pan(rng), tilt(rng)}), scenario.lighting.at(0),
+                     rng, frame);
+    frames.push_back({frame.image.clone(), frame.labels.clone()});
+  }
+  return frames;
+}
+
+const std::vector<std::string>& field_color_names() {
+  static const std::vector<std::string> names(color::kFieldColorNames.begin(), color::kFieldColorNames.end());
+  return names;
+}
+
+// Every target color learned, and the map's recall on each at least `min_recall` (colors absent from the
+// frames do not count against it).
+bool plan_succeeded(const learning::SessionResult& session, const color::SegmentationScore& score, double min_recall) {
+  for (color::FieldColor c : kLearnedColors) {
+    if (!session.colors.knows(c)) return false;
+    const color::LabelScore& label = score.per_label[color::label_of(c)];
+    if (label.support > 0 && !(label.recall() >= min_recall)) return false;
+  }
+  return true;
+}
+
+struct Execution {
+  bool success = false;
+  learning::SessionResult session;
+  double accuracy = 0;
+  Table1Run run;
+};
+
+Execution execute(const scenario::Scenario& scenario, std::size_t start, const planning::Plan& plan,
+                  const std::vector<color::LabelledFrame>& eval_frames, const Table1Options& options,
+                  std::uint64_t seed) {
+  sim::SimulatedRobotOptions robot_options;
+  robot_options.start_pose_index = start;
+  robot_options.seed = seed;
+  sim::SimulatedRobot robot(scenario, robot_options);
+  learning::DeadReckoning tracker(robot);
+  std::vector<learning::LearningStep> steps;
+  for (const planning::PlanStep& step : plan.steps) steps.push_back({step.target, step.color});
+  std::mt19937_64 rng(seed);
+  Execution execution{false, learning::run_learning_session(robot, scenario.field, scenario.start_poses.at(start), steps,
+                                                            tracker, {}, rng),
+                      0};
+  for (const learning::StepOutcome& step : execution.session.steps)
+    if (!step.learned) execution.run.unlearned.push_back(std::string(color::name_of(step.color)) + ": " + step.message);
+  if (const color::ColorMap* map = execution.session.colors.map()) {
+    const color::SegmentationScore score = color::evaluate_segmentation(*map, eval_frames, field_color_names());
+    execution.accuracy = score.accuracy();
+    execution.success = plan_succeeded(execution.session, score, options.min_recall);
+    for (color::FieldColor c : kLearnedColors)
+      if (score.per_label[color::label_of(c)].support > 0)
+        execution.run.recall.emplace_back(color::name_of(c), score.per_label[color::label_of(c)].recall());
+  }
+  execution.run.start = static_cast<int>(start);
+  execution.run.success = execution.success;
+  return execution;
+}
+
+}  // namespace
+
+Table1Result run_table1_experiment(const std::vector<scenario::Scenario>& scenarios, const Table1Options& options) {
+  if (const std::string error = options.validation_error(); !error.empty())
+    throw std::invalid_argument("table1: " + error);
+  Table1Result result;
+  result.starts = options.starts;
+  for (std::size_t config = 0; config < scenarios.size(); ++config) {
+    const scenario::Scenario& scene = scenarios[config];
+    if (static_cast<int>(scene.start_poses.size()) < options.starts)
+      throw std::invalid_argument("table1: scenario " + scene.name + " has " + std::to_string(scene.start_poses.size()) +
+                                  " start poses, fewer than --starts " + std::to_string(options.starts));
+    result.configs.push_back(scene.name);
+    const std::uint64_t config_seed = options.seed + 1000 * config;
+    std::mt19937_64 rng(config_seed);
+
+    // Algorithm 2 lines 1-5.
+    const planning::PoseGrid grid = planning::PoseGrid::over_play_area(scene.field.play_length_mm, scene.field.play_width_mm);
+    planner_training::TrainingPhaseOptions training;
+    training.moves = options.training_moves;
+    planner_training::TrainingPhaseResult phase = planner_training::run_training_phase(scene, grid, training, rng);
+    const auto train_start = Clock::now();
+    const planning::MotionErrorModel mem = planning::MotionErrorModel::train(phase.moves);
+    result.mem_train_ms.push_back(milliseconds_since(train_start));
+    const planning::FeasibilityModel fm = planning::FeasibilityModel::build(scene.field, grid, {}, phase.counts);
+    const planning::PathEvaluator evaluator(fm, mem, {});
+
+    const std::vector<color::LabelledFrame> eval_frames = ground_truth_frames(scene, options.eval_frames, config_seed + 1);
+    std::optional<color::ColorMap> first_learned;
+    for (int start = 0; start < options.starts; ++start) {
+      const world::Pose2D start_pose = scene.start_poses[static_cast<std::size_t>(start)];
+      const std::uint64_t run_seed = config_seed + 10 + static_cast<std::uint64_t>(start);
+      const auto search_start = Clock::now();
+      const planning::SearchResult searched = planning::search_plan(evaluator, start_pose);
+      result.global.search_ms.push_back(milliseconds_since(search_start));
+      const std::optional<planning::Plan> heuristic = planning::heuristic_plan(evaluator, scene.field, start_pose);
+      const std::optional<planning::Plan> random = planning::random_feasible_plan(evaluator, start_pose, rng);
+      auto score = [&](const std::optional<planning::Plan>& plan, PlannerScore& planner, bool is_global,
+                       const char* name) {
+        if (!plan) return;
+        ++planner.plans;
+        Execution execution = execute(scene, static_cast<std::size_t>(start), *plan, eval_frames, options, run_seed);
+        planner.successes += execution.success;
+        execution.run.config = scene.name;
+        execution.run.planner = name;
+        result.runs.push_back(execution.run);
+        if (!is_global) return;
+        result.robot_seconds_to_learn.push_back(execution.session.robot_seconds);
+        if (execution.session.colors.map()) result.segmentation_learned.push_back(execution.accuracy);
+        if (execution.success && !first_learned) first_learned = *execution.session.colors.map();
+      };
+      score(searched.plan, result.global, true, "global");
+      score(heuristic, result.heuristic, false, "heuristic");
+      score(random, result.random, false, "random");
+    }
+
+    // The hand-labelled baseline, and localization with both maps.
+    color::TrainingOptions labelled_training;
+    std::mt19937_64 labelled_rng(config_seed + 2);
+    const color::ColorMap labelled =
+        color::train_color_map(ground_truth_frames(scene, options.labelled_frames, config_seed + 3), field_color_names(),
+                               labelled_training, labelled_rng)
+            .map;
+    result.segmentation_labeled.push_back(color::evaluate_segmentation(labelled, eval_frames, field_color_names()).accuracy());
+    if (options.localization_trials > 0) {
+      LocalizeExperimentOptions localize;
+      localize.trials = options.localization_trials;
+      localize.poses = options.localization_poses;
+      localize.seed = config_seed + 4;
+      result.localization_labeled.push_back(run_localize_experiment(scene, labelled, localize));
+      if (first_learned) result.localization_learned.push_back(run_localize_experiment(scene, *first_learned, localize));
+    }
+  }
+  return result;
+}
+
+}  // namespace autocolor::experiments

@@ -1,0 +1,58 @@
+#pragma once
+// The paper's Table I on the simulated robot: per configuration, the planner's training phase (MEM and FM),
+// then from each start pose the global plan, the heuristic one of [7] and a random feasible one, each executed
+// by a learning session (core/learning) with dead reckoning; a plan succeeds when every color is learned and
+// the map reaches `min_recall` on each color's object pixels over `eval_frames` ground-truth frames. The first
+// successful global map of each configuration is then measured for localization (the localize experiment) and
+// compared with a map trained on `labelled_frames` ground-truth frames (the hand-labelled baseline).
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "server/cli/experiments/localize_experiment.hpp"
+
+namespace autocolor::experiments {
+
+struct Table1Options {
+  int starts = 15;               // start poses per configuration (the scenario's, in order)
+  std::uint64_t seed = 1;
+  std::size_t training_moves = 2000;
+  int eval_frames = 20;
+  int labelled_frames = 30;
+  double min_recall = 0.90;
+  int localization_trials = 15, localization_poses = 10;
+
+  std::string validation_error() const;  // empty when valid
+};
+
+struct PlannerScore {
+  int plans = 0, successes = 0;  // plans found / executed successfully
+  std::vector<double> search_ms;
+};
+
+// One executed plan: what it learned and why it failed, if it did.
+struct Table1Run {
+  std::string config, planner;
+  int start = 0;
+  bool success = false;
+  std::vector<std::string> unlearned;  // "color: last message" of every step not learned
+  std::vector<std::pair<std::string, double>> recall;  // per target color present in the evaluation frames
+};
+
+struct Table1Result {
+  std::vector<Table1Run> runs;
+  std::vector<std::string> configs;
+  int starts = 0;
+  PlannerScore global, heuristic, random;
+  std::vector<double> robot_seconds_to_learn;  // of the global plans' sessions, successful or not
+  std::vector<double> mem_train_ms;             // per configuration
+  std::vector<double> segmentation_learned, segmentation_labeled;  // accuracy per map over the eval frames
+  std::vector<LocalizeExperimentResult> localization_learned, localization_labeled;  // per configuration
+};
+
+// Throws std::invalid_argument for invalid options or a scenario with fewer start poses than `starts`.
+Table1Result run_table1_experiment(const std::vector<scenario::Scenario>& scenarios, const Table1Options& options);
+
+}  // namespace autocolor::experiments
