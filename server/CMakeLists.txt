@@ -17,3 +17,5 @@ target_link_libraries(autocolor PRIVATE autocolor::experiments)
 target_sources(autocolor PRIVATE cli/experiments/adaptation_json.cpp cli/experiments/table2.cpp
   cli/experiments/table3.cpp cli/experiments/unknown.cpp)
 target_link_libraries(autocolor PRIVATE autocolor::adaptation_experiments)
+target_sources(autocolor PRIVATE cli/experiments/table1.cpp)
+target_link_libraries(autocolor PRIVATE autocolor::table1_experiments)

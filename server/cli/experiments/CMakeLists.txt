@@ -8,3 +8,8 @@ autocolor_library(adaptation_experiments
     unknown_experiment.cpp
   PUBLIC autocolor::experiments autocolor::agent autocolor::sim autocolor::scenario autocolor::color autocolor::illumination
     autocolor::learning)
+# Table I: planned color learning (core/learning, core/planning) against the heuristic and random plans.
+autocolor_library(table1_experiments
+  SOURCES table1_experiment.cpp
+  PUBLIC autocolor::experiments autocolor::learning autocolor::planning autocolor::planner_training autocolor::sim
+    autocolor::scenario autocolor::color)
