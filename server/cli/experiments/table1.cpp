@@ -116,6 +116,8 @@ void add_table1_experiment(CLI::App& experiment) {
                       "Localization trials per configuration (0: skip)")->capture_default_str();
   command->add_option("--poses", arguments->options.localization_poses, "Poses per localization trial")
       ->capture_default_str();
+  command->add_flag("--particle-filter", arguments->options.particle_filter,
+                    "Track the pose in learning sessions with the particle filter (default: dead reckoning)");
   command->add_flag("--json", arguments->json_output, "Print JSON");
   command->callback([arguments] { run_table1(*arguments); });
 }

@@ -10,6 +10,7 @@
 #include "core/color/evaluation.hpp"
 #include "core/color/training.hpp"
 #include "core/learning/learning_session.hpp"
+#include "core/learning/localizing_tracker.hpp"
 #include "core/planning/baselines.hpp"
 #include "core/planning/sequence_search.hpp"
 #include "robot/sim/frame_simulator.hpp"
@@ -87,7 +88,11 @@ Execution execute(const scenario::Scenario& scenario, std::size_t start, const p
   robot_options.start_pose_index = start;
   robot_options.seed = seed;
   sim::SimulatedRobot robot(scenario, robot_options);
-  learning::DeadReckoning tracker(robot);
+  std::mt19937_64 filter_rng(seed + 7);
+  agent::LocalizingRobot localizing(robot, scenario.field);
+  learning::DeadReckoning dead_reckoning(robot);
+  learning::LocalizingTracker filter(localizing, filter_rng);
+  learning::PoseTracker& tracker = options.particle_filter ? static_cast<learning::PoseTracker&>(filter) : dead_reckoning;
   std::vector<learning::LearningStep> steps;
   for (const planning::PlanStep& step : plan.steps) steps.push_back({step.target, step.color});
   std::mt19937_64 rng(seed);

@@ -1,7 +1,7 @@
 #pragma once
 // The paper's Table I on the simulated robot: per configuration, the planner's training phase (MEM and FM),
 // then from each start pose the global plan, the heuristic one of [7] and a random feasible one, each executed
-// by a learning session (core/learning) with dead reckoning; a plan succeeds when every color is learned and
+// by a learning session (core/learning) with dead reckoning (or the particle filter); a plan succeeds when every color is learned and
 // the map reaches `min_recall` on each color's object pixels over `eval_frames` ground-truth frames. The first
 // successful global map of each configuration is then measured for localization (the localize experiment) and
 // compared with a map trained on `labelled_frames` ground-truth frames (the hand-labelled baseline).
@@ -23,6 +23,7 @@ struct Table1Options {
   int labelled_frames = 30;
   double min_recall = 0.90;
   int localization_trials = 15, localization_poses = 10;
+  bool particle_filter = false;  // sessions track the pose with the particle filter instead of dead reckoning
 
   std::string validation_error() const;  // empty when valid
 };
