@@ -99,7 +99,10 @@ AdaptationStep IlluminationAdapter::observe(const color::YccImage& frame, const 
     std::array<FieldColor, color::kFieldColorCount> changed{};
     std::size_t count = 0;
     for (FieldColor color : detector_.observe(frame, labels, objects)) changed[count++] = color;
-    for (std::size_t i = 0; i < count; ++i) {
+    // With Detect_major on, a frame out of range of the illumination in use is a major change in the making:
+    // merging it would pull Ê towards the new light until the 0.5 s test finds it "within range" of Ê.
+    const bool major_change_suspected = count > 0 && adapts_major(options_.mode) && !in_range_of_map_in_use(frame);
+    for (std::size_t i = 0; i < count && !major_change_suspected; ++i) {
       const ColorChangeState state = detector_.state(changed[i]);
       if (auto event = minor_update(changed[i], detector_.samples(changed[i]), frame, time_s)) {
         event->ratio_share = state.last_ratio_share;
@@ -110,6 +113,8 @@ AdaptationStep IlluminationAdapter::observe(const color::YccImage& frame, const 
       }
       detector_.consume(changed[i]);
     }
+    if (major_change_suspected)
+      for (std::size_t i = 0; i < count; ++i) detector_.consume(changed[i]);
   }
   if (adapts_major(options_.mode) && time_s >= next_test_s_) {
     next_test_s_ = time_s + options_.test_period_s;
@@ -163,6 +168,12 @@ std::optional<AdaptationEvent> IlluminationAdapter::minor_update(FieldColor colo
   event.message = format("minor update of %s: %zu pixels merged", std::string(color::name_of(color)).c_str(),
                          samples.size());
   return event;
+}
+
+bool IlluminationAdapter::in_range_of_map_in_use(const color::YccImage& frame) const {
+  const illumination::RgPdf pdf = illumination::rg_histogram(frame).pdf();
+  const illumination::IlluminationModel& in_use = tracked_ ? *tracked_ : known_[current_].statistics;
+  return in_use.test(pdf).within_range;
 }
 
 void IlluminationAdapter::adopt(std::size_t index) {

@@ -138,6 +138,7 @@ class IlluminationAdapter {
  private:
   void test_illumination(const color::YccImage& frame, double time_s);
   void adopt(std::size_t index);
+  bool in_range_of_map_in_use(const color::YccImage& frame) const;
 
   IlluminationAdapterOptions options_;
   IlluminationLearner* learner_;
