@@ -1,5 +1,4 @@
 // The adaptation experiments, small and seeded, on the simulated robot (full runs: docs/results-adaptation.md).
-#include <cstdio>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -17,8 +16,9 @@ const scenario::Scenario& default_scenario() {
   return scenario;
 }
 
-// Table II with one illuminant, two objects, one trial: the slow dimming is not a major change, costs the map
-// its objects without Adapt_minor, and Adapt_minor keeps the measurements at constant-light accuracy.
+// Table II with one illuminant, two objects, one trial: the slow dimming is not a major change; without
+// Adapt_minor the segmentation decays, with it it holds and the range error stays at the ranging's own
+// (≈ 30 mm at 1.5 m). The distance error does not separate the rows here (docs/results-adaptation.md).
 TEST(Table2, AdaptMinorKeepsTheMeasurementsUnderASlowChange) {
   Table2Options options;
   options.trials = 1;
@@ -27,13 +27,6 @@ TEST(Table2, AdaptMinorKeepsTheMeasurementsUnderASlowChange) {
   options.objects = {"beacon-pink-yellow", "goal-blue"};
   const Table2Result result = run_table2_experiment(default_scenario(), options);
   ASSERT_EQ(result.rows.size(), 2u);
-  for (const Table2Row& row : result.rows)
-    std::printf("%s: dist %.1f +- %.1f mm, angle %.2f deg, segmentation %.3f, %d undetected, %d minor, %d major\n",
-                agent::adapt_mode_name(row.mode), row.dist_err_mm.mean, row.dist_err_mm.sd, row.ang_err_deg.mean,
-                row.segmentation.mean, row.undetected_trials, row.minor_updates, row.major_detections);
-  for (const Table2Trial& trial : result.trials)
-    std::printf("  %s %s: %d/%d frames detected, dist %.1f, seg %.3f\n", agent::adapt_mode_name(trial.mode),
-                trial.object.c_str(), trial.detected_frames, trial.frames, trial.dist_err_mm, trial.segmentation);
   const Table2Row& none = result.rows[0];
   const Table2Row& minor = result.rows[1];
   EXPECT_EQ(none.mode, agent::AdaptMode::Major);
@@ -42,8 +35,8 @@ TEST(Table2, AdaptMinorKeepsTheMeasurementsUnderASlowChange) {
   EXPECT_GT(minor.minor_updates, 0);
   EXPECT_EQ(minor.undetected_trials, 0);
   EXPECT_LE(minor.dist_err_mm.mean, 40);
-  EXPECT_GT(minor.segmentation.mean, none.segmentation.mean + 0.05);
-  EXPECT_GT(none.dist_err_mm.mean + 1000 * none.undetected_trials, 3 * minor.dist_err_mm.mean);
+  EXPECT_GT(minor.segmentation.mean, none.segmentation.mean + 0.15);
+  EXPECT_GT(minor.segmentation.mean, 0.8);
 }
 
 // Table III's sudden change with one illuminant and one trial: with Adapt_major the robot switches to the
