@@ -49,11 +49,14 @@ test("the dashboard shows live images, plot points, the estimate, a lighting pre
   await page.waitForFunction(() => document.querySelectorAll("#illuminations tbody tr").length === 1, null, { timeout: 10000 });
   await page.click("#relearn");
   await page.waitForSelector("#job:not([hidden])", { timeout: 5000 });
+  // On an idle machine the job can finish between two of the page's 300 ms polls, so the running state
+  // is seen with the progress the job had when it was accepted, then the finished job at 100%.
   await page.waitForFunction(() => {
     const value = Number(document.getElementById("job-progress").value);
-    return value > 0 && value < 1 && /running/.test(document.getElementById("job-text").textContent);
-  }, null, { timeout: 30000, polling: 50 });
+    return value < 1 && /running/.test(document.getElementById("job-text").textContent);
+  }, null, { timeout: 30000, polling: 10 });
   await page.waitForFunction(() => /succeeded/.test(document.getElementById("job-text").textContent), null, { timeout: 60000 });
+  assert.equal(await page.evaluate(() => Number(document.getElementById("job-progress").value)), 1);
   await page.waitForFunction(() => document.querySelectorAll("#illuminations tbody tr").length === 2, null, { timeout: 10000 });
   assert.deepEqual(errors, []);
 });
