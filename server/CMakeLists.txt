@@ -1,6 +1,6 @@
 add_subdirectory(daemon)
 add_executable(autocolor main.cpp)
-target_sources(autocolor PRIVATE cli/sim_command.cpp)
+target_sources(autocolor PRIVATE cli/number_arguments.cpp cli/sim_command.cpp)
 target_sources(autocolor PRIVATE cli/serve_command.cpp)
 target_link_libraries(autocolor PRIVATE autocolor::daemon)
 target_sources(autocolor PRIVATE cli/colormap_command.cpp)

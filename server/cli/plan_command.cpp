@@ -1,5 +1,7 @@
 #include "server/cli/plan_command.hpp"
 
+#include "server/cli/number_arguments.hpp"
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -49,24 +51,6 @@ std::string read_file(const fs::path& path, const std::string& argument) {
 void write_file(const fs::path& path, const std::string& bytes, const std::string& argument) {
   std::ofstream out(path, std::ios::binary);
   if (!out || !(out << bytes)) throw PlanUsageError(argument + ": cannot write " + path.string());
-}
-
-world::Pose2D parse_start(const std::string& text) {
-  std::vector<double> values;
-  std::stringstream stream(text);
-  std::string part;
-  while (std::getline(stream, part, ',')) {
-    try {
-      std::size_t used = 0;
-      values.push_back(std::stod(part, &used));
-      if (used != part.size()) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      values.clear();
-      break;
-    }
-  }
-  if (values.size() != 3) throw PlanUsageError("--start: expected X,Y,THETA (mm, mm, degrees), got \"" + text + "\"");
-  return {values[0], values[1], world::deg_to_rad(values[2])};
 }
 
 json error_json(const planning::PoseError& error) {
@@ -157,7 +141,7 @@ struct ShowArguments {
 
 void run_show(const ShowArguments& arguments) {
   const scenario::Scenario scene = scenario::load_scenario(arguments.scenario);
-  const world::Pose2D start = parse_start(arguments.start);
+  const world::Pose2D start = parse_pose_argument(arguments.start, "--start");
   const planning::PoseGrid grid = planning::PoseGrid::over_play_area(scene.field.play_length_mm, scene.field.play_width_mm);
   std::optional<planning::MotionErrorModel> mem;
   std::optional<planning::FeasibilityCounts> counts;

@@ -1,5 +1,7 @@
 #include "server/cli/serve_command.hpp"
 
+#include "server/cli/number_arguments.hpp"
+
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -59,26 +61,6 @@ sigset_t block_stop_signals() {
   return signals;
 }
 
-// "X,Y,THETA" in mm, mm, degrees.
-world::Pose2D parse_pose(const std::string& text) {
-  std::vector<double> values;
-  std::stringstream stream(text);
-  std::string part;
-  while (std::getline(stream, part, ',')) {
-    std::size_t used = 0;
-    try {
-      values.push_back(std::stod(part, &used));
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != part.size()) break;
-  }
-  if (values.size() != 3 || text.back() == ',') {
-    throw UsageError("--pose: expected X,Y,THETA (mm, mm, degrees), got \"" + text + "\"");
-  }
-  return {values[0], values[1], world::deg_to_rad(values[2])};
-}
-
 // The robot the daemon runs on, and what the loop knows of where it stands.
 struct Source {
   std::unique_ptr<agent::Robot> robot;
@@ -98,7 +80,13 @@ Source open_source(const ServeArguments& arguments, const scenario::Scenario& sc
     source.description = "simulated ERS-7 on " + scenario_path.string();
     return source;
   }
-  if (!arguments.pose.empty()) source.start_pose = parse_pose(arguments.pose);
+  if (!arguments.pose.empty()) {
+    try {
+      source.start_pose = parse_pose_argument(arguments.pose, "--pose");
+    } catch (const std::invalid_argument& error) {
+      throw UsageError(error.what());
+    }
+  }
   try {
     if (arguments.source == "camera") {
       if (arguments.camera.empty()) throw UsageError("--source camera needs --camera DEVICE|URL");

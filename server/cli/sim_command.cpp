@@ -1,5 +1,7 @@
 #include "server/cli/sim_command.hpp"
 
+#include "server/cli/number_arguments.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -35,24 +37,6 @@ class UsageError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
-
-std::vector<double> parse_numbers(const std::string& text, std::size_t count, const std::string& argument,
-                                  const std::string& form) {
-  std::vector<double> values;
-  std::stringstream stream(text);
-  std::string part;
-  while (std::getline(stream, part, ',')) {
-    try {
-      std::size_t used = 0;
-      values.push_back(std::stod(part, &used));
-      if (used != part.size()) throw std::invalid_argument(part);
-    } catch (const std::exception&) {
-      throw UsageError(argument + ": expected " + form + ", got \"" + text + "\"");
-    }
-  }
-  if (values.size() != count) throw UsageError(argument + ": expected " + form + ", got \"" + text + "\"");
-  return values;
-}
 
 struct LightingArguments {
   // NaN: not given, the scenario's light at time 0 holds.
@@ -141,8 +125,8 @@ struct RenderArguments {
 
 void run_render(const RenderArguments& arguments) {
   const scenario::Scenario scenario = scenario::load_scenario(arguments.scenario);
-  const std::vector<double> pose = parse_numbers(arguments.pose, 3, "--pose", "X,Y,THETA (mm, mm, degrees)");
-  const std::vector<double> head = parse_numbers(arguments.head, 2, "--head", "PAN,TILT (degrees)");
+  const std::vector<double> pose = parse_number_list(arguments.pose, 3, "--pose", "X,Y,THETA (mm, mm, degrees)");
+  const std::vector<double> head = parse_number_list(arguments.head, 2, "--head", "PAN,TILT (degrees)");
   const scenario::Lighting lighting = resolve_lighting(arguments.lighting, scenario);
   const world::Pose2D body{pose[0], pose[1], world::deg_to_rad(pose[2])};
   const world::HeadAngles angles{world::deg_to_rad(head[0]), world::deg_to_rad(head[1])};
