@@ -27,6 +27,40 @@ ColorCoverage coverage_of(const color::LabelImage& labels, const Region& region,
   return {color, box, count_label(labels, box, label_of(color)), box.area()};
 }
 
+// Where the top and bottom edges of `label` cross the columns around `u` within `box` (continuous rows: the
+// top edge at the first labelled row, the bottom one below the last), averaged over the columns that have the
+// label. A face seen away from the image centre has sloping edges, so its box's extreme rows lie at its corners,
+// not in the column the range is taken along: ranging from them shortens the range by up to a row or two.
+struct ColumnEdges {
+  double top = 0, bottom = 0;
+  bool top_in_view = false, bottom_in_view = false;
+  bool found = false;
+};
+
+ColumnEdges column_edges(const color::LabelImage& labels, const cv::Rect& box, color::Label label, double u,
+                         int half_width) {
+  const int centre = std::clamp(static_cast<int>(std::floor(u)), box.x, box.x + box.width - 1);
+  double top_sum = 0, bottom_sum = 0;
+  int columns = 0;
+  bool top_in_view = true, bottom_in_view = true;
+  for (int x = std::max(box.x, centre - half_width); x <= std::min(box.x + box.width - 1, centre + half_width); ++x) {
+    int top = -1, bottom = -1;
+    for (int y = box.y; y < box.y + box.height; ++y) {
+      if (labels(y, x) != label) continue;
+      if (top < 0) top = y;
+      bottom = y;
+    }
+    if (top < 0) continue;
+    top_in_view = top_in_view && top > 0;
+    bottom_in_view = bottom_in_view && bottom < labels.rows - 1;
+    top_sum += top;
+    bottom_sum += bottom + 1;
+    ++columns;
+  }
+  if (columns == 0) return {};
+  return {top_sum / columns, bottom_sum / columns, top_in_view, bottom_in_view, true};
+}
+
 double fill_ratio(const Region& region) {
   return static_cast<double>(region.pixel_count) / (static_cast<double>(region.width()) * region.height());
 }
@@ -42,6 +76,7 @@ constexpr double kDiscFill = std::numbers::pi / 4;         // a ball's disc in i
 constexpr double kClippedConfidence = 0.7;                 // part of the object is out of view
 constexpr double kMaxDiscFill = 0.9;
 constexpr int kSmallestRoundDiameter = 6;                  // pixels
+constexpr int kEdgeColumnsHalfWidth = 2;                   // a goal's edges are read in 5 columns about its centroid
 
 }  // namespace
 
@@ -237,12 +272,15 @@ void ObjectRecognizer::find_goals(std::span<const Region> regions, const color::
       if (candidate.used || region.pixel_count < options_.min_goal_pixels || region.pixel_count <= best_pixels ||
           fill_ratio(region) < options_.min_fill_ratio)
         continue;
+      const double u = region.centroid_x + 0.5;
+      const ColumnEdges column = column_edges(labels, region.box(), label_of(color), u, kEdgeColumnsHalfWidth);
       std::array<HeightEdge, 2> edges{};
       std::size_t edge_count = 0;
-      if (region.max_y < intrinsics_.height - 1) edges[edge_count++] = {region.max_y + 1.0, 0.0};
-      if (region.min_y > 0) edges[edge_count++] = {static_cast<double>(region.min_y), goal.height_mm};
-      const auto ranging = range_from_edges(intrinsics_, camera_, region.centroid_x + 0.5,
-                                            std::span(edges.data(), edge_count));
+      if (column.found) {
+        if (column.bottom_in_view) edges[edge_count++] = {column.bottom, 0.0};
+        if (column.top_in_view) edges[edge_count++] = {column.top, goal.height_mm};
+      }
+      const auto ranging = range_from_edges(intrinsics_, camera_, u, std::span(edges.data(), edge_count));
       if (!ranging || ranging->distance_mm > max_distance_mm_) continue;
       const double height_error = std::abs(ranging->camera_height_mm - camera_.position.z());
       const double tolerance = camera_height_tolerance(ranging->distance_mm);

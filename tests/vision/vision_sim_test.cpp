@@ -144,13 +144,15 @@ TEST(VisionOnSimulatorFrames, FindsTheLandmarksWithAccurateRangeAndBearingThroug
   EXPECT_GE(goals.recall(), 0.95);
   EXPECT_GE(balls.recall(), 0.85);
   // Range: a beacon's 200 mm of bands span ≈ 24 rows at 1.6 m, so one row of edge error is ≈ 4% (measured mean
-  // 2.2%); a goal's visible face may lie up to half its footprint off its centre (measured 4.8%); the ball's range
+  // 2.2%); a goal's visible face may lie up to half its footprint off its centre, and its edges slope when it is
+  // seen off the image centre, so they are read in the centroid's column (measured 2.9%; 4.8% from the box's
+  // extreme rows); the ball's range
   // comes from its ground contact (measured 1.0%). Bearing: one pixel is 0.30° (measured 0.07°, goals 0.49°:
   // a quarter of an 800 mm mouth seen aslant at 2 m is 5.7°).
   const double pixel_deg = world::rad_to_deg(std::atan(1.0 / world::CameraIntrinsics{}.fx()));
   EXPECT_LE(mean(beacons.range_error_ratio), 0.04);
   EXPECT_LE(percentile(beacons.range_error_ratio, 0.9), 0.08);
-  EXPECT_LE(mean(goals.range_error_ratio), 0.08);
+  EXPECT_LE(mean(goals.range_error_ratio), 0.04);
   EXPECT_LE(mean(balls.range_error_ratio), 0.03);
   EXPECT_LE(mean(beacons.bearing_error_deg), pixel_deg);
   EXPECT_LE(mean(balls.bearing_error_deg), pixel_deg);
