@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace autocolor::sim {
 
@@ -34,6 +35,8 @@ SceneRenderer::PixelRays SceneRenderer::rays_for(const world::CameraPose& camera
 }
 
 namespace {
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
 void write(const SurfaceHit& hit, int row, int col, SurfaceImage& out) {
   out.material(row, col) = hit.material;
   out.shade(row, col) = hit.shade;
@@ -46,33 +49,46 @@ void create(const world::CameraIntrinsics& intrinsics, SurfaceImage& out) {
 }
 }  // namespace
 
+std::optional<cv::Rect> SceneRenderer::screen_bounds(const BoxCorners& corners, const world::CameraPose& camera,
+                                                     const PixelRays& rays) const {
+  // Rays reach depth t along the optical axis at parameter t; a hit needs t > 0, so the part of the bounding box in
+  // front of this plane holds every pixel the solid can cover. That part is a convex polytope whose vertices are
+  // the corners in front and the points where the box's edges cross the plane; its image is their convex hull.
+  constexpr float kNearMm = 1e-3f;
+  const Eigen::Matrix3f camera_from_field = camera.field_from_camera.transpose().cast<float>();
+  std::array<Eigen::Vector3f, 8> c;
+  for (std::size_t i = 0; i < 8; ++i) c[i] = camera_from_field * (corners[i] - rays.origin);
+  float min_u = kInfinity, max_u = -kInfinity, min_v = kInfinity, max_v = -kInfinity;
+  const auto include = [&](const Eigen::Vector3f& p) {
+    const float u = static_cast<float>(intrinsics_.cx() + intrinsics_.fx() * p.x() / p.z());
+    const float v = static_cast<float>(intrinsics_.cy() + intrinsics_.fy() * p.y() / p.z());
+    min_u = std::min(min_u, u), max_u = std::max(max_u, u), min_v = std::min(min_v, v), max_v = std::max(max_v, v);
+  };
+  for (std::size_t i = 0; i < 8; ++i) {
+    if (c[i].z() >= kNearMm) include(c[i]);
+    // The box's edges join corners whose indices differ in one bit (see Scene::bounding_corners).
+    for (std::size_t bit : {1u, 2u, 4u}) {
+      const std::size_t j = i ^ bit;
+      if (j < i || (c[i].z() >= kNearMm) == (c[j].z() >= kNearMm)) continue;
+      include(c[i] + (kNearMm - c[i].z()) / (c[j].z() - c[i].z()) * (c[j] - c[i]));
+    }
+  }
+  const auto width = static_cast<float>(intrinsics_.width), height = static_cast<float>(intrinsics_.height);
+  if (!(min_u <= max_u) || max_u < 0 || max_v < 0 || min_u > width || min_v > height) return std::nullopt;
+  // One pixel of margin for rounding; clamped in float first so the casts stay in range.
+  const int left = static_cast<int>(std::floor(std::max(min_u, -1.0f))) - 1;
+  const int top = static_cast<int>(std::floor(std::max(min_v, -1.0f))) - 1;
+  const int right = static_cast<int>(std::ceil(std::min(max_u, width + 1))) + 1;
+  const int bottom = static_cast<int>(std::ceil(std::min(max_v, height + 1))) + 1;
+  return cv::Rect(cv::Point(std::max(0, left), std::max(0, top)),
+                  cv::Point(std::min(intrinsics_.width, right), std::min(intrinsics_.height, bottom)));
+}
+
 template <typename Solid>
 void SceneRenderer::draw(const Solid& solid, const world::CameraPose& camera, const PixelRays& rays, SurfaceImage& out) {
-  // The pixels the solid's bounding box covers; none when it lies wholly behind the camera, all of them when it
-  // straddles the camera's plane.
-  int left = 0, top = 0, right = intrinsics_.width, bottom = intrinsics_.height;
-  const Eigen::Matrix3f camera_from_field = camera.field_from_camera.transpose().cast<float>();
-  float min_u = 1e30f, max_u = -1e30f, min_v = 1e30f, max_v = -1e30f;
-  int behind = 0;
-  for (const Eigen::Vector3f& corner : scene_.bounding_corners(solid)) {
-    const Eigen::Vector3f c = camera_from_field * (corner - rays.origin);
-    if (c.z() <= 1.0f) {
-      ++behind;
-      continue;
-    }
-    const float u = static_cast<float>(intrinsics_.cx() + intrinsics_.fx() * c.x() / c.z());
-    const float v = static_cast<float>(intrinsics_.cy() + intrinsics_.fy() * c.y() / c.z());
-    min_u = std::min(min_u, u), max_u = std::max(max_u, u), min_v = std::min(min_v, v), max_v = std::max(max_v, v);
-  }
-  if (behind == 8) return;
-  if (behind == 0) {
-    if (max_u < 0 || max_v < 0 || min_u > static_cast<float>(intrinsics_.width) || min_v > static_cast<float>(intrinsics_.height))
-      return;
-    left = std::max(0, static_cast<int>(std::floor(min_u)) - 1);
-    top = std::max(0, static_cast<int>(std::floor(min_v)) - 1);
-    right = std::min(intrinsics_.width, static_cast<int>(std::ceil(max_u)) + 1);
-    bottom = std::min(intrinsics_.height, static_cast<int>(std::ceil(max_v)) + 1);
-  }
+  const std::optional<cv::Rect> bounds = screen_bounds(scene_.bounding_corners(solid), camera, rays);
+  if (!bounds) return;
+  const int left = bounds->x, top = bounds->y, right = bounds->x + bounds->width, bottom = bounds->y + bounds->height;
   for (int row = top; row < bottom; ++row) {
     float* depth = depth_.ptr<float>(row);
     for (int col = left; col < right; ++col) {

@@ -2,6 +2,7 @@
 // What every pixel of the camera sees, before light and sensor: the surface's material, its shading and the
 // object it belongs to. Ground truth (labels, object ids) comes from the same pass.
 
+#include <optional>
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
@@ -44,6 +45,9 @@ class SceneRenderer {
     }
   };
   PixelRays rays_for(const world::CameraPose& camera) const;
+  // The screen rectangle a solid with these bounding corners can cover, or nothing when it is off screen.
+  std::optional<cv::Rect> screen_bounds(const BoxCorners& corners, const world::CameraPose& camera,
+                                        const PixelRays& rays) const;
   template <typename Solid>
   void draw(const Solid& solid, const world::CameraPose& camera, const PixelRays& rays, SurfaceImage& out);
 

@@ -35,6 +35,9 @@ double srgb_encode(double linear) {
   return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
 }
 
+// std::clamp(x, 0, 1) by value, which the compiler turns into vector min/max (std::clamp's references into branches).
+float clamp_unit(float x) { return std::min(std::max(x, 0.0f), 1.0f); }
+
 // Five standard normal draws per 64-bit word of the generator (12 bits each, through a quantile table).
 class GaussianStream {
  public:
@@ -67,16 +70,22 @@ CameraSensor::CameraSensor(const world::CameraIntrinsics& intrinsics, const Sens
   for (int c = 0; c < 3; ++c)
     white_balance_gain_[c] = static_cast<float>(options.output_white / (options.raw_white * raw_of_white[c] / raw_of_white.y()));
 
-  vignetting_.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_));
+  const auto pixels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+  for (auto& plane : vignetting_) plane.resize(pixels);
   const double corner_r2 = intrinsics.cx() * intrinsics.cx() + intrinsics.cy() * intrinsics.cy();
   for (int row = 0; row < height_; ++row) {
     for (int col = 0; col < width_; ++col) {
       const double du = col + 0.5 - intrinsics.cx(), dv = row + 0.5 - intrinsics.cy();
       const double r2 = (du * du + dv * dv) / corner_r2;
-      Eigen::Array3f gain;
-      for (int c = 0; c < 3; ++c) gain[c] = static_cast<float>(1.0 - (1.0 - options.corner_gain[c]) * r2);
-      vignetting_[static_cast<std::size_t>(row * width_ + col)] = gain;
+      for (std::size_t c = 0; c < 3; ++c)
+        vignetting_[c][static_cast<std::size_t>(row * width_ + col)] =
+            static_cast<float>(1.0 - (1.0 - options.corner_gain[static_cast<Eigen::Index>(c)]) * r2);
     }
+  }
+  for (std::size_t c = 0; c < 3; ++c) {
+    signal_[c].resize(static_cast<std::size_t>(width_));
+    noise_[c].resize(static_cast<std::size_t>(width_));
+    level_[c].resize(static_cast<std::size_t>(width_));
   }
   for (std::size_t i = 0; i < encode_.size(); ++i)
     encode_[i] = static_cast<float>(255.0 * srgb_encode(static_cast<double>(i) / (encode_.size() - 1)));
@@ -97,29 +106,48 @@ void CameraSensor::expose(const SurfaceImage& surfaces, const std::vector<Materi
   const float read_variance = static_cast<float>(options_.read_noise_electrons * options_.read_noise_electrons);
   const float top_index = static_cast<float>(encode_.size() - 1);
   const float boost = static_cast<float>(options_.saturation_boost);
+  const std::array<float, 3> white_balance{white_balance_gain_[0], white_balance_gain_[1], white_balance_gain_[2]};
   GaussianStream gaussian(rng, gaussian_);
+  const auto width = static_cast<std::size_t>(width_);
   for (int row = 0; row < height_; ++row) {
     const std::uint8_t* material = surfaces.material.ptr<std::uint8_t>(row);
     const float* shade = surfaces.shade.ptr<float>(row);
+    const std::size_t first = static_cast<std::size_t>(row) * width;
+    // The raw signal in electrons, and the row's noise draws (red, green, blue per pixel, in that order).
+    for (std::size_t col = 0; col < width; ++col) {
+      const Eigen::Array3f& raw = material_raw_[material[col]];
+      for (std::size_t c = 0; c < 3; ++c)
+        signal_[c][col] = raw[static_cast<Eigen::Index>(c)] * (shade[col] * vignetting_[c][first + col]) * electrons;
+    }
+    for (std::size_t col = 0; col < width; ++col)
+      for (std::size_t c = 0; c < 3; ++c) noise_[c][col] = gaussian.next();
+    // Per pixel, branch-free so it vectorises: shot noise (Poisson, as a Gaussian) plus read noise in electrons,
+    // saturation at full well, white balance, color correction, clipping, and the index into the gamma table.
+    const float *signal_r = signal_[0].data(), *signal_g = signal_[1].data(), *signal_b = signal_[2].data();
+    const float *noise_r = noise_[0].data(), *noise_g = noise_[1].data(), *noise_b = noise_[2].data();
+    std::int32_t *level_r = level_[0].data(), *level_g = level_[1].data(), *level_b = level_[2].data();
+    for (std::size_t col = 0; col < width; ++col) {
+      const auto balance = [&](float signal, float noise, float gain) {
+        const float noisy = signal + std::sqrt(signal + read_variance) * noise;
+        return clamp_unit(noisy / electrons) * gain;
+      };
+      const float r = balance(signal_r[col], noise_r[col], white_balance[0]);
+      const float g = balance(signal_g[col], noise_g[col], white_balance[1]);
+      const float b = balance(signal_b[col], noise_b[col], white_balance[2]);
+      const float luminance = 0.2126f * r + 0.7152f * g + 0.0722f * b;
+      const auto level = [&](float balanced) {
+        const float corrected = clamp_unit(balanced + boost * (balanced - luminance));
+        return static_cast<std::int32_t>(corrected * top_index + 0.5f);
+      };
+      level_r[col] = level(r);
+      level_g[col] = level(g);
+      level_b[col] = level(b);
+    }
     cv::Vec3b* pixel = out.ptr<cv::Vec3b>(row);
-    const Eigen::Array3f* vignetting = &vignetting_[static_cast<std::size_t>(row * width_)];
-    for (int col = 0; col < width_; ++col) {
-      const Eigen::Array3f raw = material_raw_[material[col]] * (shade[col] * vignetting[col]);
-      float balanced[3];
-      for (int c = 0; c < 3; ++c) {
-        // Shot noise (Poisson, as a Gaussian) plus read noise, in electrons; the raw pixel saturates at full well.
-        const float signal = raw[c] * electrons;
-        const float noisy = signal + std::sqrt(signal + read_variance) * gaussian.next();
-        balanced[c] = std::clamp(noisy / electrons, 0.0f, 1.0f) * white_balance_gain_[c];
-      }
-      const float luminance = 0.2126f * balanced[0] + 0.7152f * balanced[1] + 0.0722f * balanced[2];
-      float encoded[3];
-      for (int c = 0; c < 3; ++c) {
-        const float corrected = std::clamp(balanced[c] + boost * (balanced[c] - luminance), 0.0f, 1.0f);
-        encoded[c] = encode_[static_cast<std::size_t>(corrected * top_index + 0.5f)];
-      }
+    for (std::size_t col = 0; col < width; ++col) {
       // color::rgb_to_ycc's BT.601 full-range matrix, in float for speed.
-      const float r = encoded[0], g = encoded[1], b = encoded[2];
+      const float r = encode_[static_cast<std::size_t>(level_r[col])], g = encode_[static_cast<std::size_t>(level_g[col])],
+                  b = encode_[static_cast<std::size_t>(level_b[col])];
       const float y = 0.299f * r + 0.587f * g + 0.114f * b;
       const float cb = 128.5f - 0.168736f * r - 0.331264f * g + 0.5f * b;
       const float cr = 128.5f + 0.5f * r - 0.418688f * g - 0.081312f * b;

@@ -3,6 +3,7 @@
 // white balance and gain (calibrated once, never adapted) → color correction → clipping → sRGB gamma → YCbCr.
 
 #include <array>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -49,10 +50,13 @@ class CameraSensor {
   int width_, height_;
   Eigen::Array3f white_balance_gain_;     // per channel, from raw to linear output
   float exposure_;                        // raw signal per lux of a reflectance-1 surface with unit sensitivity
-  std::vector<Eigen::Array3f> vignetting_;  // per pixel
-  std::vector<Eigen::Array3f> material_raw_;  // per material, this frame
-  std::array<float, 4096> encode_;           // linear output → sRGB-encoded level 0..255
-  std::array<float, 4096> gaussian_;         // standard normal quantiles, drawn by 12-bit index
+  std::array<std::vector<float>, 3> vignetting_;  // per channel, per pixel (row-major)
+  std::vector<Eigen::Array3f> material_raw_;      // per material, this frame
+  std::array<float, 4096> encode_;                // linear output → sRGB-encoded level 0..255
+  std::array<float, 4096> gaussian_;              // standard normal quantiles, drawn by 12-bit index
+  // One row's working planes, per channel, so the per-pixel arithmetic runs as vector loops.
+  std::array<std::vector<float>, 3> signal_, noise_;
+  std::array<std::vector<std::int32_t>, 3> level_;
 };
 
 }  // namespace autocolor::sim
