@@ -24,6 +24,7 @@
 #include "robot/scenario/scenario.hpp"
 #include "robot/sim/camera_stats.hpp"
 #include "robot/sim/frame_simulator.hpp"
+#include "robot/sim/random_views.hpp"
 #include "robot/sources/ycc_png.hpp"
 
 namespace autocolor::cli {
@@ -179,16 +180,10 @@ void run_dataset(const DatasetArguments& arguments) {
   prepare_output_folder(out);
   fs::create_directories(out / "images");
   fs::create_directories(out / "labels");
-  std::uniform_real_distribution<double> x(-0.5 * scenario.field.play_length_mm, 0.5 * scenario.field.play_length_mm);
-  std::uniform_real_distribution<double> y(-0.5 * scenario.field.play_width_mm, 0.5 * scenario.field.play_width_mm);
-  std::uniform_real_distribution<double> heading(-std::numbers::pi, std::numbers::pi);
-  std::uniform_real_distribution<double> pan(world::deg_to_rad(-75), world::deg_to_rad(75));
-  std::uniform_real_distribution<double> tilt(world::deg_to_rad(-35), world::deg_to_rad(5));
   sim::SimulatedFrame frame;
   for (int i = 0; i < arguments.frames; ++i) {
-    const world::Pose2D body{x(rng), y(rng), heading(rng)};
-    const world::HeadAngles head{pan(rng), tilt(rng)};
-    simulator.render(world::camera_pose(body, head), lighting, rng, frame);
+    const sim::RandomView view = sim::draw_random_view(scenario.field, rng);
+    simulator.render(world::camera_pose(view.body, view.head), lighting, rng, frame);
     char name[32];
     std::snprintf(name, sizeof name, "frame-%05d.png", i);
     sources::write_ycc_png(out / "images" / name, frame.image);
