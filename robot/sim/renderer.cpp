@@ -110,18 +110,17 @@ void SceneRenderer::render(const world::CameraPose& camera, SurfaceImage& out) {
   rays.right = r.col(0);
   rays.down = r.col(1);
   rays.forward = r.col(2);
+  const auto width = static_cast<std::size_t>(intrinsics_.width);
+  direction_x_.resize(width), direction_y_.resize(width), direction_z_.resize(width);
   for (int row = 0; row < intrinsics_.height; ++row) {
-    float* depth = depth_.ptr<float>(row);
-    std::uint8_t* material = out.material.ptr<std::uint8_t>(row);
-    std::uint8_t* id = out.object_id.ptr<std::uint8_t>(row);
-    float* shade = out.shade.ptr<float>(row);
-    for (int col = 0; col < intrinsics_.width; ++col) {
-      const SurfaceHit hit = scene_.trace_background(rays.at(col, row));
-      depth[col] = hit.t;
-      material[col] = hit.material;
-      id[col] = hit.id;
-      shade[col] = hit.shade;
+    for (std::size_t col = 0; col < width; ++col) {
+      const Eigen::Vector3f direction = rays.at(static_cast<int>(col), row).direction;
+      direction_x_[col] = direction.x(), direction_y_[col] = direction.y(), direction_z_[col] = direction.z();
     }
+    scene_.trace_background_row(rays.origin, direction_x_.data(), direction_y_.data(), direction_z_.data(),
+                                intrinsics_.width,
+                                {depth_.ptr<float>(row), out.shade.ptr<float>(row), out.material.ptr<std::uint8_t>(row),
+                                 out.object_id.ptr<std::uint8_t>(row)});
   }
   for (const CylinderSolid& solid : scene_.cylinders()) draw(solid, camera, rays, out);
   for (const BoxSolid& solid : scene_.boxes()) draw(solid, camera, rays, out);

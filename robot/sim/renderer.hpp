@@ -55,6 +55,7 @@ class SceneRenderer {
   world::CameraIntrinsics intrinsics_;
   PixelRays rays_;
   cv::Mat1f depth_;
+  std::vector<float> direction_x_, direction_y_, direction_z_;  // one row's ray directions
 };
 
 }  // namespace autocolor::sim

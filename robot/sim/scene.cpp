@@ -247,8 +247,16 @@ SurfaceHit Scene::trace_background_with(const Ray& ray, PaintAt paint_at) const 
   return hit;
 }
 
-SurfaceHit Scene::trace_background(const Ray& ray) const {
-  return trace_background_with(ray, [this](float x, float y) { return ground_.paint(x, y); });
+void Scene::trace_background_row(const Eigen::Vector3f& origin, const float* dx, const float* dy, const float* dz,
+                                 int count, const BackgroundRow& out) const {
+  for (int i = 0; i < count; ++i) {
+    const SurfaceHit hit = trace_background_with({origin, {dx[i], dy[i], dz[i]}},
+                                                 [this](float x, float y) { return ground_.paint(x, y); });
+    out.t[i] = hit.t;
+    out.shade[i] = hit.shade;
+    out.material[i] = hit.material;
+    out.id[i] = hit.id;
+  }
 }
 
 SurfaceHit Scene::trace_background_exact(const Ray& ray) const {

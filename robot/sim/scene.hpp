@@ -113,8 +113,16 @@ class Scene {
   const std::vector<SphereSolid>& spheres() const { return spheres_; }
   const world::FieldStructure& field() const { return field_; }
 
-  // The floor, carpet or wall a ray meets when no solid is in the way (the background of every pixel).
-  SurfaceHit trace_background(const Ray& ray) const;
+  // The floor, carpet or wall each of `count` rays from one origin with directions (dx[i], dy[i], dz[i]) meets
+  // when no solid is in the way (the background of a row of pixels), written field by field into the arrays.
+  struct BackgroundRow {
+    float* t;
+    float* shade;
+    std::uint8_t* material;
+    std::uint8_t* id;
+  };
+  void trace_background_row(const Eigen::Vector3f& origin, const float* dx, const float* dy, const float* dz, int count,
+                            const BackgroundRow& out) const;
   // Same, but paint found by the exact (slow) world::FieldStructure::on_line: the oracle for the index.
   SurfaceHit trace_background_exact(const Ray& ray) const;
 

@@ -1,6 +1,7 @@
 #include "robot/sim/sensor.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numbers>
 
@@ -37,6 +38,7 @@ double srgb_encode(double linear) {
 
 // std::clamp(x, 0, 1) by value, which the compiler turns into vector min/max (std::clamp's references into branches).
 float clamp_unit(float x) { return std::min(std::max(x, 0.0f), 1.0f); }
+float clamp_byte(float x) { return std::min(std::max(x, 0.0f), 255.0f); }
 
 // Five standard normal draws per 64-bit word of the generator (12 bits each, through a quantile table).
 class GaussianStream {
@@ -51,6 +53,16 @@ class GaussianStream {
     bits_ >>= 12;
     --left_;
     return value;
+  }
+  // The next `count` draws, in order.
+  void fill(float* out, std::size_t count) {
+    std::size_t i = 0;
+    while (i < count && left_ > 0) out[i++] = next();
+    for (; i + 5 <= count; i += 5) {  // whole words
+      std::uint64_t bits = rng_();
+      for (std::size_t k = 0; k < 5; ++k, bits >>= 12) out[i + k] = table_[bits & 4095u];
+    }
+    while (i < count) out[i++] = next();
   }
 
  private:
@@ -82,11 +94,9 @@ CameraSensor::CameraSensor(const world::CameraIntrinsics& intrinsics, const Sens
             static_cast<float>(1.0 - (1.0 - options.corner_gain[static_cast<Eigen::Index>(c)]) * r2);
     }
   }
-  for (std::size_t c = 0; c < 3; ++c) {
-    signal_[c].resize(static_cast<std::size_t>(width_));
-    noise_[c].resize(static_cast<std::size_t>(width_));
-    level_[c].resize(static_cast<std::size_t>(width_));
-  }
+  noise_.resize(3 * static_cast<std::size_t>(width_));
+  for (auto& plane : plane_) plane.resize(static_cast<std::size_t>(width_));
+  for (auto& plane : reflected_) plane.resize(static_cast<std::size_t>(width_));
   for (std::size_t i = 0; i < encode_.size(); ++i)
     encode_[i] = static_cast<float>(255.0 * srgb_encode(static_cast<double>(i) / (encode_.size() - 1)));
   for (std::size_t i = 0; i < gaussian_.size(); ++i)
@@ -99,62 +109,65 @@ void CameraSensor::expose(const SurfaceImage& surfaces, const std::vector<Materi
   const Eigen::Vector3f light = illuminant_rgb(lighting.cct_k).cast<float>();
   const Eigen::Array3f per_reflectance = light.array() * options_.channel_sensitivity.cast<float>().array() *
                                          static_cast<float>(lighting.lux) * exposure_;
-  material_raw_.resize(materials.size());
-  for (std::size_t m = 0; m < materials.size(); ++m) material_raw_[m] = materials[m].reflectance.array() * per_reflectance;
+  assert(materials.size() <= material_raw_[0].size());  // material indices are bytes
+  for (std::size_t m = 0; m < materials.size(); ++m) {
+    const Eigen::Array3f raw = materials[m].reflectance.array() * per_reflectance;
+    for (std::size_t c = 0; c < 3; ++c) material_raw_[c][m] = raw[static_cast<Eigen::Index>(c)];
+  }
 
   const float electrons = static_cast<float>(options_.full_well_electrons);
   const float read_variance = static_cast<float>(options_.read_noise_electrons * options_.read_noise_electrons);
   const float top_index = static_cast<float>(encode_.size() - 1);
   const float boost = static_cast<float>(options_.saturation_boost);
-  const std::array<float, 3> white_balance{white_balance_gain_[0], white_balance_gain_[1], white_balance_gain_[2]};
+  const float gain_r = white_balance_gain_[0], gain_g = white_balance_gain_[1], gain_b = white_balance_gain_[2];
+  const float *raw_r = material_raw_[0].data(), *raw_g = material_raw_[1].data(), *raw_b = material_raw_[2].data();
+  const float* encode = encode_.data();
+  float* noise = noise_.data();
+  float *reflected_r = reflected_[0].data(), *reflected_g = reflected_[1].data(), *reflected_b = reflected_[2].data();
+  std::int32_t *y_plane = plane_[0].data(), *cb_plane = plane_[1].data(), *cr_plane = plane_[2].data();
   GaussianStream gaussian(rng, gaussian_);
-  const auto width = static_cast<std::size_t>(width_);
+  const int width = width_;
   for (int row = 0; row < height_; ++row) {
     const std::uint8_t* material = surfaces.material.ptr<std::uint8_t>(row);
     const float* shade = surfaces.shade.ptr<float>(row);
-    const std::size_t first = static_cast<std::size_t>(row) * width;
-    // The raw signal in electrons, and the row's noise draws (red, green, blue per pixel, in that order).
-    for (std::size_t col = 0; col < width; ++col) {
-      const Eigen::Array3f& raw = material_raw_[material[col]];
-      for (std::size_t c = 0; c < 3; ++c)
-        signal_[c][col] = raw[static_cast<Eigen::Index>(c)] * (shade[col] * vignetting_[c][first + col]) * electrons;
+    const std::size_t first = static_cast<std::size_t>(row) * static_cast<std::size_t>(width);
+    const float *vignetting_r = &vignetting_[0][first], *vignetting_g = &vignetting_[1][first],
+                *vignetting_b = &vignetting_[2][first];
+    gaussian.fill(noise, noise_.size());  // red, green, blue per pixel, in that order
+    for (int col = 0; col < width; ++col) {
+      const std::uint8_t m = material[col];
+      reflected_r[col] = raw_r[m], reflected_g[col] = raw_g[m], reflected_b[col] = raw_b[m];
     }
-    for (std::size_t col = 0; col < width; ++col)
-      for (std::size_t c = 0; c < 3; ++c) noise_[c][col] = gaussian.next();
-    // Per pixel, branch-free so it vectorises: shot noise (Poisson, as a Gaussian) plus read noise in electrons,
-    // saturation at full well, white balance, color correction, clipping, and the index into the gamma table.
-    const float *signal_r = signal_[0].data(), *signal_g = signal_[1].data(), *signal_b = signal_[2].data();
-    const float *noise_r = noise_[0].data(), *noise_g = noise_[1].data(), *noise_b = noise_[2].data();
-    std::int32_t *level_r = level_[0].data(), *level_g = level_[1].data(), *level_b = level_[2].data();
-    for (std::size_t col = 0; col < width; ++col) {
-      const auto balance = [&](float signal, float noise, float gain) {
-        const float noisy = signal + std::sqrt(signal + read_variance) * noise;
+    // Per pixel, branch-free so it vectorises: raw signal in electrons, shot noise (Poisson, as a Gaussian) plus
+    // read noise, saturation at full well, white balance, color correction, clipping, gamma, YCbCr.
+    for (int col = 0; col < width; ++col) {
+      const float light_here = shade[col];
+      const auto balance = [&](float raw, float vignetting, float noise_draw, float gain) {
+        const float signal = raw * (light_here * vignetting) * electrons;
+        const float noisy = signal + std::sqrt(signal + read_variance) * noise_draw;
         return clamp_unit(noisy / electrons) * gain;
       };
-      const float r = balance(signal_r[col], noise_r[col], white_balance[0]);
-      const float g = balance(signal_g[col], noise_g[col], white_balance[1]);
-      const float b = balance(signal_b[col], noise_b[col], white_balance[2]);
+      const float r = balance(reflected_r[col], vignetting_r[col], noise[3 * col], gain_r);
+      const float g = balance(reflected_g[col], vignetting_g[col], noise[3 * col + 1], gain_g);
+      const float b = balance(reflected_b[col], vignetting_b[col], noise[3 * col + 2], gain_b);
       const float luminance = 0.2126f * r + 0.7152f * g + 0.0722f * b;
-      const auto level = [&](float balanced) {
+      const auto encoded = [&](float balanced) {
         const float corrected = clamp_unit(balanced + boost * (balanced - luminance));
-        return static_cast<std::int32_t>(corrected * top_index + 0.5f);
+        return encode[static_cast<int>(corrected * top_index + 0.5f)];
       };
-      level_r[col] = level(r);
-      level_g[col] = level(g);
-      level_b[col] = level(b);
+      const float er = encoded(r), eg = encoded(g), eb = encoded(b);
+      // color::rgb_to_ycc's BT.601 full-range matrix, in float for speed.
+      const float y = 0.299f * er + 0.587f * eg + 0.114f * eb;
+      const float cb = 128.5f - 0.168736f * er - 0.331264f * eg + 0.5f * eb;
+      const float cr = 128.5f + 0.5f * er - 0.418688f * eg - 0.081312f * eb;
+      y_plane[col] = static_cast<std::int32_t>(clamp_byte(y + 0.5f));
+      cb_plane[col] = static_cast<std::int32_t>(clamp_byte(cb));
+      cr_plane[col] = static_cast<std::int32_t>(clamp_byte(cr));
     }
     cv::Vec3b* pixel = out.ptr<cv::Vec3b>(row);
-    for (std::size_t col = 0; col < width; ++col) {
-      // color::rgb_to_ycc's BT.601 full-range matrix, in float for speed.
-      const float r = encode_[static_cast<std::size_t>(level_r[col])], g = encode_[static_cast<std::size_t>(level_g[col])],
-                  b = encode_[static_cast<std::size_t>(level_b[col])];
-      const float y = 0.299f * r + 0.587f * g + 0.114f * b;
-      const float cb = 128.5f - 0.168736f * r - 0.331264f * g + 0.5f * b;
-      const float cr = 128.5f + 0.5f * r - 0.418688f * g - 0.081312f * b;
-      pixel[col] = {static_cast<std::uint8_t>(std::clamp(y + 0.5f, 0.0f, 255.0f)),
-                    static_cast<std::uint8_t>(std::clamp(cb, 0.0f, 255.0f)),
-                    static_cast<std::uint8_t>(std::clamp(cr, 0.0f, 255.0f))};
-    }
+    for (int col = 0; col < width; ++col)
+      pixel[col] = {static_cast<std::uint8_t>(y_plane[col]), static_cast<std::uint8_t>(cb_plane[col]),
+                    static_cast<std::uint8_t>(cr_plane[col])};
   }
 }
 

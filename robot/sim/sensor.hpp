@@ -51,12 +51,14 @@ class CameraSensor {
   Eigen::Array3f white_balance_gain_;     // per channel, from raw to linear output
   float exposure_;                        // raw signal per lux of a reflectance-1 surface with unit sensitivity
   std::array<std::vector<float>, 3> vignetting_;  // per channel, per pixel (row-major)
-  std::vector<Eigen::Array3f> material_raw_;      // per material, this frame
-  std::array<float, 4096> encode_;                // linear output → sRGB-encoded level 0..255
-  std::array<float, 4096> gaussian_;              // standard normal quantiles, drawn by 12-bit index
-  // One row's working planes, per channel, so the per-pixel arithmetic runs as vector loops.
-  std::array<std::vector<float>, 3> signal_, noise_;
-  std::array<std::vector<std::int32_t>, 3> level_;
+  std::array<std::array<float, 256>, 3> material_raw_{};  // per channel, per material index, this frame
+  std::array<float, 4096> encode_;                         // linear output → sRGB-encoded level 0..255
+  std::array<float, 4096> gaussian_;                       // standard normal quantiles, drawn by 12-bit index
+  // One row's working buffers: noise draws (red, green, blue per pixel), raw signal per unit light (per channel)
+  // and the Y, Cb, Cr planes.
+  std::vector<float> noise_;
+  std::array<std::vector<float>, 3> reflected_;
+  std::array<std::vector<std::int32_t>, 3> plane_;  // int32, not bytes: byte stores could alias the inputs
 };
 
 }  // namespace autocolor::sim
