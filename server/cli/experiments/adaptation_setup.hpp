@@ -18,8 +18,12 @@ namespace autocolor::experiments {
 
 inline constexpr int kBaselineFrames = 30;
 
-// Trains the baseline map and the statistics of `lighting` from `frames` labelled frames at random poses.
-// Randomness only from `seed`.
+inline constexpr int kObjectViewsPerObject = 2;
+inline constexpr double kObjectViewNearMm = 500, kObjectViewFarMm = 2500;
+
+// Trains the baseline map and the statistics of `lighting` from `frames` labelled frames at random poses (the
+// statistics) plus kObjectViewsPerObject views of every object (the map only: every color gets samples, as a
+// person hand-labelling images would see to). Randomness only from `seed`.
 agent::KnownIllumination baseline_illumination(const scenario::Scenario& scenario, const scenario::Lighting& lighting,
                                                std::string name, std::uint64_t seed, int frames = kBaselineFrames);
 
@@ -27,6 +31,11 @@ agent::KnownIllumination baseline_illumination(const scenario::Scenario& scenari
 std::vector<color::LabelledFrame> random_labelled_frames(const scenario::Scenario& scenario,
                                                          const scenario::Lighting& lighting, int count,
                                                          std::uint64_t seed);
+
+// `per_object` labelled frames aimed at each object (beacons, goals, the ball) from random standpoints on the
+// playing area kObjectViewNearMm..kObjectViewFarMm away.
+std::vector<color::LabelledFrame> object_views(const scenario::Scenario& scenario, const scenario::Lighting& lighting,
+                                               int per_object, std::uint64_t seed);
 
 // Share of the frame's ground-truth labelled pixels (field colors) that `labels` gets right.
 double segmentation_accuracy(const color::LabelImage& labels, const color::LabelImage& truth);

@@ -58,6 +58,7 @@ void run_table2(const Table2Arguments& arguments) {
                       {"dist_err_mm", mean_sd_json(row.dist_err_mm)},
                       {"ang_err_deg", mean_sd_json(row.ang_err_deg)},
                       {"segmentation", mean_sd_json(row.segmentation)},
+                      {"detected_share", mean_sd_json(row.detected_share)},
                       {"trials", row.trials},
                       {"undetected_trials", row.undetected_trials},
                       {"minor_updates", row.minor_updates},
@@ -70,6 +71,7 @@ void run_table2(const Table2Arguments& arguments) {
                         {"ang_err_deg", trial.ang_err_deg}, {"segmentation", trial.segmentation},
                         {"minor_updates", trial.minor_updates}, {"major_detections", trial.major_detections}});
     const json document = {{"experiment", "table2"}, {"seed", options.seed}, {"trials", options.trials},
+                           {"light", options.constant_light ? "constant" : "slow"},
                            {"scenario", scenario.name}, {"rows", rows}, {"frames", result.frames},
                            {"robot_seconds", result.robot_seconds}, {"wall_seconds", wall_s},
                            {"drift_day", day_json}, {"trial_results", trials}};
@@ -81,10 +83,10 @@ void run_table2(const Table2Arguments& arguments) {
               static_cast<unsigned long long>(options.seed));
   for (const auto& row : result.rows)
     std::printf("  adapt %-5s  dist %6.1f +- %5.1f mm  angle %5.2f +- %4.2f deg  segmentation %.3f  "
-                "(%d trials, %d undetected, %d minor updates, %d major detections)\n",
+                "object seen in %.0f%% of frames  (%d trials, %d undetected, %d minor updates, %d major detections)\n",
                 agent::adapt_mode_name(row.mode), row.dist_err_mm.mean, row.dist_err_mm.sd, row.ang_err_deg.mean,
-                row.ang_err_deg.sd, row.segmentation.mean, row.trials, row.undetected_trials, row.minor_updates,
-                row.major_detections);
+                row.ang_err_deg.sd, row.segmentation.mean, 100 * row.detected_share.mean, row.trials,
+                row.undetected_trials, row.minor_updates, row.major_detections);
   if (day)
     std::printf("  drift day of %.0f min: %d minor updates, %d switches, %d new illuminations, %zu stored, "
                 "segmentation %.3f, object seen in %.0f%% of frames\n",
@@ -105,6 +107,8 @@ void add_table2_experiment(CLI::App& experiment) {
   command->add_option("--adapt", arguments->adapt, "Rows to run: none|minor|major|both (default: major both)");
   command->add_option("--day-minutes", arguments->day_minutes,
                       "Length of the drift day (robot minutes; 0 skips it)")->capture_default_str();
+  command->add_flag("--constant-light", arguments->options.constant_light,
+                    "Hold the start light over the interval (the ranging's own error, for reference)");
   command->add_flag("--json", arguments->json_output, "Print JSON");
   command->callback([arguments] { run_table2(*arguments); });
 }

@@ -36,10 +36,11 @@ world::Pose2D watching_pose(const world::FieldObject& object, double standoff_mm
 Table2Trial run_trial(const scenario::Scenario& base, const SlowChange& light, const agent::KnownIllumination& known,
                       const world::FieldObject& object, int object_index, agent::AdaptMode mode,
                       const Table2Options& options, std::uint64_t seed) {
+  const scenario::Lighting& end = options.constant_light ? light.from : light.to;
   scenario::Scenario scenario = with_lighting(
       base, scenario::LightingSchedule({{0, light.from, scenario::Transition::Step},
                                         {options.hold_s, light.from, scenario::Transition::Step},
-                                        {options.hold_s + options.ramp_s, light.to, scenario::Transition::Ramp}}));
+                                        {options.hold_s + options.ramp_s, end, scenario::Transition::Ramp}}));
   const world::Pose2D pose = watching_pose(object, options.standoff_mm);
   scenario.start_poses = {pose};
   sim::SimulatedRobotOptions robot_options;
@@ -190,13 +191,14 @@ Table2Result run_table2_experiment(const scenario::Scenario& scenario, const Tab
   for (agent::AdaptMode mode : options.modes) {
     Table2Row row;
     row.mode = mode;
-    std::vector<double> dist, ang, seg;
+    std::vector<double> dist, ang, seg, detected;
     for (const Table2Trial& trial : result.trials) {
       if (trial.mode != mode) continue;
       ++row.trials;
       row.minor_updates += trial.minor_updates;
       row.major_detections += trial.major_detections;
       seg.push_back(trial.segmentation);
+      detected.push_back(trial.detected_share());
       if (trial.detected_frames == 0) {
         ++row.undetected_trials;
         continue;
@@ -207,6 +209,7 @@ Table2Result run_table2_experiment(const scenario::Scenario& scenario, const Tab
     row.dist_err_mm = mean_sd(dist);
     row.ang_err_deg = mean_sd(ang);
     row.segmentation = mean_sd(seg);
+    row.detected_share = mean_sd(detected);
     result.rows.push_back(row);
   }
   return result;

@@ -36,6 +36,8 @@ struct Table2Options {
   double standoff_mm = 1500;  // the robot stands this far from the object, towards the field's centre, facing it
   agent::HeadScan scan{0.3, 4.0, -0.1};  // left to right, the object stays in view
   agent::IlluminationAdapterOptions adapter;  // its mode is set per row
+  // The reference: the start light held over the interval, so the rows show the ranging's own error.
+  bool constant_light = false;
 
   std::string validation_error() const;  // empty when valid
 };
@@ -48,11 +50,14 @@ struct Table2Trial {
   double dist_err_mm = 0, ang_err_deg = 0;  // |mean measured − mean true| over the frames that detected it
   double segmentation = 0;                  // mean over the interval's frames
   int minor_updates = 0, major_detections = 0;  // major: switches and new illuminations acted on
+
+  double detected_share() const { return frames ? static_cast<double>(detected_frames) / frames : 0.0; }
 };
 
 struct Table2Row {
   agent::AdaptMode mode = agent::AdaptMode::Both;
   MeanSd dist_err_mm, ang_err_deg, segmentation;
+  MeanSd detected_share;  // of the interval's frames that recognised the object, per trial
   int trials = 0;
   int undetected_trials = 0;  // never detected the object in the interval (left out of the errors)
   int minor_updates = 0, major_detections = 0;
