@@ -111,7 +111,7 @@ void SceneRenderer::render(const world::CameraPose& camera, SurfaceImage& out) {
   rays.down = r.col(1);
   rays.forward = r.col(2);
   const auto width = static_cast<std::size_t>(intrinsics_.width);
-  direction_x_.resize(width), direction_y_.resize(width), direction_z_.resize(width);
+  direction_x_.resize(width), direction_y_.resize(width), direction_z_.resize(width), ground_cell_.resize(width);
   for (int row = 0; row < intrinsics_.height; ++row) {
     for (std::size_t col = 0; col < width; ++col) {
       const Eigen::Vector3f direction = rays.at(static_cast<int>(col), row).direction;
@@ -120,7 +120,7 @@ void SceneRenderer::render(const world::CameraPose& camera, SurfaceImage& out) {
     scene_.trace_background_row(rays.origin, direction_x_.data(), direction_y_.data(), direction_z_.data(),
                                 intrinsics_.width,
                                 {depth_.ptr<float>(row), out.shade.ptr<float>(row), out.material.ptr<std::uint8_t>(row),
-                                 out.object_id.ptr<std::uint8_t>(row)});
+                                 out.object_id.ptr<std::uint8_t>(row), ground_cell_.data()});
   }
   for (const CylinderSolid& solid : scene_.cylinders()) draw(solid, camera, rays, out);
   for (const BoxSolid& solid : scene_.boxes()) draw(solid, camera, rays, out);

@@ -56,6 +56,7 @@ class SceneRenderer {
   PixelRays rays_;
   cv::Mat1f depth_;
   std::vector<float> direction_x_, direction_y_, direction_z_;  // one row's ray directions
+  std::vector<std::int32_t> ground_cell_;                       // and the ground cells they meet
 };
 
 }  // namespace autocolor::sim

@@ -52,11 +52,9 @@ float distance_to_circle(const Eigen::Vector2f& p, const Eigen::Vector2f& centre
 GroundIndex::GroundIndex(const world::FieldStructure& field, const std::vector<GroundShadow>& shadows,
                          const scenario::Room& room)
     : half_line_width_(0.5f * static_cast<float>(field.line_width_mm)),
-      origin_x_(-0.5f * static_cast<float>(room.length_mm)),
-      origin_y_(-0.5f * static_cast<float>(room.width_mm)),
-      inverse_cell_(1.0f / kGroundCellMm),
-      columns_(static_cast<int>(std::ceil(room.length_mm / kGroundCellMm))),
-      rows_(static_cast<int>(std::ceil(room.width_mm / kGroundCellMm))),
+      grid_{-0.5f * static_cast<float>(room.length_mm), -0.5f * static_cast<float>(room.width_mm), 1.0f / kGroundCellMm,
+            static_cast<std::int32_t>(std::ceil(room.length_mm / kGroundCellMm)),
+            static_cast<std::int32_t>(std::ceil(room.width_mm / kGroundCellMm))},
       shadows_(shadows) {
   for (const world::LineSegment& s : field.line_segments) {
     const Eigen::Vector2f from = s.from.cast<float>(), along = (s.to - s.from).cast<float>();
@@ -68,12 +66,12 @@ GroundIndex::GroundIndex(const world::FieldStructure& field, const std::vector<G
 
   // A primitive is listed in every cell whose centre lies within reach of it plus half the cell's diagonal.
   const float cell_reach = 0.5f * kGroundCellMm * std::sqrt(2.0f) + 1.0f;
-  cells_.resize(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_));
-  for (int row = 0; row < rows_; ++row) {
-    for (int column = 0; column < columns_; ++column) {
-      const Eigen::Vector2f centre(origin_x_ + (static_cast<float>(column) + 0.5f) * kGroundCellMm,
-                                   origin_y_ + (static_cast<float>(row) + 0.5f) * kGroundCellMm);
-      Cell& cell = cells_[static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(column)];
+  cells_.resize(static_cast<std::size_t>(grid_.columns) * static_cast<std::size_t>(grid_.rows));
+  for (int row = 0; row < grid_.rows; ++row) {
+    for (int column = 0; column < grid_.columns; ++column) {
+      const Eigen::Vector2f centre(grid_.origin_x + (static_cast<float>(column) + 0.5f) * kGroundCellMm,
+                                   grid_.origin_y + (static_cast<float>(row) + 0.5f) * kGroundCellMm);
+      Cell& cell = cells_[static_cast<std::size_t>(row) * static_cast<std::size_t>(grid_.columns) + static_cast<std::size_t>(column)];
       cell.first_line = static_cast<std::uint32_t>(line_entries_.size());
       for (std::size_t i = 0; i < segments_.size(); ++i) {
         const Segment& s = segments_[i];
@@ -95,10 +93,8 @@ GroundIndex::GroundIndex(const world::FieldStructure& field, const std::vector<G
 }
 
 const GroundIndex::Cell* GroundIndex::cell_at(float x, float y) const {
-  const int column = static_cast<int>(std::floor((x - origin_x_) * inverse_cell_));
-  const int row = static_cast<int>(std::floor((y - origin_y_) * inverse_cell_));
-  if (column < 0 || row < 0 || column >= columns_ || row >= rows_) return nullptr;
-  return &cells_[static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(column)];
+  const std::int32_t index = grid_.cell_index(x, y);
+  return index == kNoCell ? nullptr : &cells_[static_cast<std::size_t>(index)];
 }
 
 bool GroundIndex::on_line(float x, float y) const {
@@ -111,10 +107,10 @@ float GroundIndex::shadow_factor(float x, float y) const {
   return cell == nullptr ? 1.0f : shadow_factor_in(*cell, x, y);
 }
 
-GroundIndex::Paint GroundIndex::paint(float x, float y) const {
-  const Cell* cell = cell_at(x, y);
-  if (cell == nullptr) return {false, 1.0f};
-  return {on_line_in(*cell, x, y), shadow_factor_in(*cell, x, y)};
+GroundIndex::Paint GroundIndex::paint_in(std::int32_t cell_index, float x, float y) const {
+  if (cell_index == kNoCell) return {false, 1.0f};
+  const Cell& cell = cells_[static_cast<std::size_t>(cell_index)];
+  return {on_line_in(cell, x, y), shadow_factor_in(cell, x, y)};
 }
 
 bool GroundIndex::on_line_in(const Cell& cell, float x, float y) const {
@@ -203,66 +199,92 @@ float Scene::shade(const Eigen::Vector3f& unit_normal) const {
   return ambient_share_ + direct_scale_ * std::max(0.0f, unit_normal.dot(light_direction_));
 }
 
+namespace {
+
+constexpr std::int32_t kWallHit = -2;
+
+// What the first background pass needs, by value so that nothing it reads can alias what it writes.
+struct RoomView {
+  float ox, oy, oz;  // the rays' origin
+  float half_length, half_width, wall_height, ceiling_shade;
+  float shade_east, shade_west, shade_north, shade_south;  // each wall's light, seen from inside the room
+  GroundIndex::Grid grid;
+};
+
+// Branch-free so it vectorises: where each ray meets the walls and the ground. Wall and ceiling hits are complete
+// here (t, shade); a ground hit leaves its grid cell (kNoCell outside the grid, kWallHit for walls) for the paint.
+// Both sides of each choice are computed, then one is selected.
+void first_hits(const RoomView room, const float* __restrict dx, const float* __restrict dy, const float* __restrict dz,
+                int count, float* __restrict t, float* __restrict shade, std::int32_t* __restrict cell) {
+  const float to_east = room.half_length - room.ox, to_west = -room.half_length - room.ox;
+  const float to_north = room.half_width - room.oy, to_south = -room.half_width - room.oy;
+  for (int i = 0; i < count; ++i) {
+    const bool east = dx[i] > 0, north = dy[i] > 0;
+    const float to_x = (east ? to_east : to_west) / dx[i], to_y = (north ? to_north : to_south) / dy[i];
+    const float to_ground = -room.oz / dz[i];
+    const float tx = dx[i] != 0 ? to_x : kInfinity;
+    const float ty = dy[i] != 0 ? to_y : kInfinity;
+    const float t_wall = std::min(tx, ty);
+    const float t_ground = dz[i] < 0 ? to_ground : kInfinity;
+    const float z = room.oz + t_wall * dz[i];
+    const float wall_shade = tx < ty ? (east ? room.shade_east : room.shade_west) : (north ? room.shade_north : room.shade_south);
+    shade[i] = z > room.wall_height ? room.ceiling_shade : wall_shade;
+    const bool ground = t_ground < t_wall;
+    const float t_safe = ground ? t_ground : 0.0f;  // keeps the cell's arithmetic finite for wall hits
+    const std::int32_t ground_cell = room.grid.cell_index(room.ox + t_safe * dx[i], room.oy + t_safe * dy[i]);
+    t[i] = ground ? t_ground : t_wall;
+    cell[i] = ground ? ground_cell : kWallHit;
+  }
+}
+
+}  // namespace
+
 template <typename PaintAt>
-SurfaceHit Scene::trace_background_with(const Ray& ray, PaintAt paint_at) const {
-  const Eigen::Vector3f& o = ray.origin;
-  const Eigen::Vector3f& d = ray.direction;
-  const float wall_x = d.x() > 0 ? 0.5f * static_cast<float>(room_.length_mm) : -0.5f * static_cast<float>(room_.length_mm);
-  const float wall_y = d.y() > 0 ? 0.5f * static_cast<float>(room_.width_mm) : -0.5f * static_cast<float>(room_.width_mm);
-  const float tx = d.x() != 0 ? (wall_x - o.x()) / d.x() : kInfinity;
-  const float ty = d.y() != 0 ? (wall_y - o.y()) / d.y() : kInfinity;
-  const float t_wall = std::min(tx, ty);
-  const float t_ground = d.z() < 0 ? -o.z() / d.z() : kInfinity;
-  SurfaceHit hit;
-  if (t_ground < t_wall) {
-    const float x = o.x() + t_ground * d.x(), y = o.y() + t_ground * d.y();
-    hit.t = t_ground;
-    const GroundIndex::Paint paint = paint_at(x, y);
-    hit.shade = paint.shadow_factor;
-    const bool carpet = std::abs(x) <= 0.5f * static_cast<float>(field_.carpet_length_mm) &&
-                        std::abs(y) <= 0.5f * static_cast<float>(field_.carpet_width_mm);
-    if (!carpet) {
-      hit.material = kFloorMaterial;
-      hit.id = kBackgroundId;
-    } else if (paint.on_line) {
-      hit.material = material_of(color::FieldColor::White);
-      hit.id = kLineId;
-    } else {
-      hit.material = material_of(color::FieldColor::Green);
-      hit.id = kCarpetId;
+void Scene::trace_background_row_with(const Eigen::Vector3f& o, const float* dx, const float* dy, const float* dz,
+                                      int count, const BackgroundRow& out, PaintAt paint_at) const {
+  // The ceiling is lit only by what the room reflects.
+  first_hits({o.x(), o.y(), o.z(), 0.5f * static_cast<float>(room_.length_mm), 0.5f * static_cast<float>(room_.width_mm),
+              static_cast<float>(room_.wall_height_mm), ambient_share_, shade({-1, 0, 0}), shade({1, 0, 0}),
+              shade({0, -1, 0}), shade({0, 1, 0}), ground_.grid()},
+             dx, dy, dz, count, out.t, out.shade, out.cell);
+  const float half_carpet_length = 0.5f * static_cast<float>(field_.carpet_length_mm);
+  const float half_carpet_width = 0.5f * static_cast<float>(field_.carpet_width_mm);
+  for (int i = 0; i < count; ++i) {
+    if (out.cell[i] == kWallHit) {
+      out.material[i] = kWallMaterial;
+      out.id[i] = kBackgroundId;
+      continue;
     }
-    return hit;
+    const float x = o.x() + out.t[i] * dx[i], y = o.y() + out.t[i] * dy[i];
+    const GroundIndex::Paint paint = paint_at(x, y, out.cell[i]);
+    out.shade[i] = paint.shadow_factor;
+    if (std::abs(x) > half_carpet_length || std::abs(y) > half_carpet_width) {
+      out.material[i] = kFloorMaterial;
+      out.id[i] = kBackgroundId;
+    } else if (paint.on_line) {
+      out.material[i] = material_of(color::FieldColor::White);
+      out.id[i] = kLineId;
+    } else {
+      out.material[i] = material_of(color::FieldColor::Green);
+      out.id[i] = kCarpetId;
+    }
   }
-  hit.t = t_wall;
-  hit.material = kWallMaterial;
-  hit.id = kBackgroundId;
-  const float z = o.z() + t_wall * d.z();
-  if (z > static_cast<float>(room_.wall_height_mm)) {
-    hit.shade = ambient_share_;  // the ceiling: lit only by what the room reflects
-  } else {
-    const Eigen::Vector3f inward = tx < ty ? Eigen::Vector3f(wall_x > 0 ? -1.f : 1.f, 0, 0)
-                                           : Eigen::Vector3f(0, wall_y > 0 ? -1.f : 1.f, 0);
-    hit.shade = shade(inward);
-  }
-  return hit;
 }
 
 void Scene::trace_background_row(const Eigen::Vector3f& origin, const float* dx, const float* dy, const float* dz,
                                  int count, const BackgroundRow& out) const {
-  for (int i = 0; i < count; ++i) {
-    const SurfaceHit hit = trace_background_with({origin, {dx[i], dy[i], dz[i]}},
-                                                 [this](float x, float y) { return ground_.paint(x, y); });
-    out.t[i] = hit.t;
-    out.shade[i] = hit.shade;
-    out.material[i] = hit.material;
-    out.id[i] = hit.id;
-  }
+  trace_background_row_with(origin, dx, dy, dz, count, out,
+                            [this](float x, float y, std::int32_t cell) { return ground_.paint_in(cell, x, y); });
 }
 
 SurfaceHit Scene::trace_background_exact(const Ray& ray) const {
-  return trace_background_with(ray, [this](float x, float y) {
-    return GroundIndex::Paint{field_.on_line(Eigen::Vector2d(x, y)), ground_.shadow_factor(x, y)};
-  });
+  SurfaceHit hit;
+  std::int32_t cell = 0;
+  trace_background_row_with(ray.origin, &ray.direction.x(), &ray.direction.y(), &ray.direction.z(), 1,
+                            {&hit.t, &hit.shade, &hit.material, &hit.id, &cell}, [this](float x, float y, std::int32_t) {
+                              return GroundIndex::Paint{field_.on_line(Eigen::Vector2d(x, y)), ground_.shadow_factor(x, y)};
+                            });
+  return hit;
 }
 
 bool Scene::intersect(const CylinderSolid& solid, const Ray& ray, SurfaceHit& hit) const {

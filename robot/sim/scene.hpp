@@ -59,6 +59,8 @@ struct GroundShadow {
   float sigma = 0, strength = 0;
 };
 
+inline constexpr std::int32_t kNoCell = -1;
+
 // The paint on the ground: which line primitives and shadows can touch each cell of a coarse grid, so a ground
 // point tests only those (the exact tests match world::FieldStructure::on_line).
 class GroundIndex {
@@ -67,12 +69,31 @@ class GroundIndex {
 
   bool on_line(float x, float y) const;
   float shadow_factor(float x, float y) const;
-  // Both from one cell lookup (the renderer's hot path).
+
+  // The renderer's hot path: the cell holding a point (kNoCell outside the grid), then both answers from that
+  // cell. The grid's geometry is a value so that a loop over a row, holding a copy, vectorises.
+  struct Grid {
+    float origin_x, origin_y, inverse_cell;
+    std::int32_t columns, rows;
+    std::int32_t cell_index(float x, float y) const {
+      const std::int32_t column = floor_to_int((x - origin_x) * inverse_cell);
+      const std::int32_t row = floor_to_int((y - origin_y) * inverse_cell);
+      const bool inside = (column >= 0) & (row >= 0) & (column < columns) & (row < rows);
+      return inside ? row * columns + column : kNoCell;
+    }
+  };
+  const Grid& grid() const { return grid_; }
+  // std::floor for values well inside the int range, in operations that vectorise (std::floor does not, since it
+  // may raise an inexact-result exception).
+  static std::int32_t floor_to_int(float value) {
+    const auto truncated = static_cast<std::int32_t>(value);
+    return truncated - static_cast<std::int32_t>(value < static_cast<float>(truncated));
+  }
   struct Paint {
     bool on_line;
     float shadow_factor;
   };
-  Paint paint(float x, float y) const;
+  Paint paint_in(std::int32_t cell_index, float x, float y) const;
 
  private:
   struct Segment {
@@ -91,8 +112,7 @@ class GroundIndex {
   float shadow_factor_in(const Cell& cell, float x, float y) const;
 
   float half_line_width_;
-  float origin_x_, origin_y_, inverse_cell_;
-  int columns_, rows_;
+  Grid grid_;
   std::vector<Segment> segments_;
   std::vector<Circle> circles_;
   std::vector<GroundShadow> shadows_;
@@ -120,6 +140,7 @@ class Scene {
     float* shade;
     std::uint8_t* material;
     std::uint8_t* id;
+    std::int32_t* cell;  // scratch: the ground cell each ray meets (kWallHit when it meets a wall)
   };
   void trace_background_row(const Eigen::Vector3f& origin, const float* dx, const float* dy, const float* dz, int count,
                             const BackgroundRow& out) const;
@@ -139,7 +160,8 @@ class Scene {
  private:
   float shade(const Eigen::Vector3f& unit_normal) const;
   template <typename PaintAt>
-  SurfaceHit trace_background_with(const Ray& ray, PaintAt paint_at) const;
+  void trace_background_row_with(const Eigen::Vector3f& origin, const float* dx, const float* dy, const float* dz,
+                                 int count, const BackgroundRow& out, PaintAt paint_at) const;
 
   world::FieldStructure field_;
   scenario::Room room_;
