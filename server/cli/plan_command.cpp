@@ -16,6 +16,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/planning/baselines.hpp"
+#include "db/store.hpp"
+#include "server/daemon/learning_planner.hpp"
 #include "core/planning/sequence_search.hpp"
 #include "robot/scenario/scenario.hpp"
 #include "robot/training/training_phase.hpp"
@@ -69,8 +71,25 @@ json plan_json(const planning::Plan& plan, const planning::PoseGrid& grid) {
   return {{"steps", steps}, {"success_probability", plan.success_probability}, {"cost", plan.cost}};
 }
 
+// The store's planner models are keyed by the scenario's name: the daemon on that scenario finds them.
+void store_models(const std::string& db_path, const std::string& scenario_key, const planning::MotionErrorModel& mem,
+                  const planning::FeasibilityCounts& counts) {
+  const auto now_ms =
+      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  const auto bytes = [](const std::string& text) { return std::vector<std::uint8_t>(text.begin(), text.end()); };
+  try {
+    db::Store store(db_path);
+    store.put_planner_model({db::PlannerModelKind::MotionError, scenario_key, planning::MotionErrorModel::kFormatVersion,
+                             bytes(mem.write()), now_ms});
+    store.put_planner_model({db::PlannerModelKind::Feasibility, scenario_key, planning::FeasibilityCounts::kFormatVersion,
+                             bytes(counts.write()), now_ms});
+  } catch (const db::StoreError& error) {
+    throw PlanUsageError(std::string("--db: ") + error.what());
+  }
+}
+
 struct TrainArguments {
-  std::string scenario, out;
+  std::string scenario, out, db;
   std::size_t moves = 2000;
   std::uint64_t seed = 1;
   double held_out_share = 0.2;
@@ -101,6 +120,7 @@ void run_train(const TrainArguments& arguments) {
     write_file(mem_path(arguments.out), mem.write(), "--out");
     write_file(fm_path(arguments.out), phase.counts.write(), "--out");
   }
+  if (!arguments.db.empty()) store_models(arguments.db, scene.name, mem, phase.counts);
   const json report = {
       {"scenario", scene.name},
       {"moves", arguments.moves},
@@ -115,7 +135,8 @@ void run_train(const TrainArguments& arguments) {
                     {"mean_measured", error_json(on_held_out.mean_measured)}}},
       {"fm_attempts", phase.counts.total_attempts()},
       {"files", arguments.out.empty() ? json::array()
-                                      : json::array({mem_path(arguments.out).string(), fm_path(arguments.out).string()})}};
+                                      : json::array({mem_path(arguments.out).string(), fm_path(arguments.out).string()})},
+      {"store", arguments.db.empty() ? json(nullptr) : json{{"db", arguments.db}, {"scenario_key", scene.name}}}};
   if (arguments.json_output) {
     std::cout << report.dump(2) << "\n";
     return;
@@ -129,10 +150,12 @@ void run_train(const TrainArguments& arguments) {
             << " mm, " << world::rad_to_deg(on_held_out.mean_measured.theta_rad) << " deg)\n";
   if (!arguments.out.empty())
     std::cout << "wrote " << mem_path(arguments.out).string() << " and " << fm_path(arguments.out).string() << "\n";
+  if (!arguments.db.empty())
+    std::cout << "stored the MEM and FM in " << arguments.db << " for scenario '" << scene.name << "'\n";
 }
 
 struct ShowArguments {
-  std::string scenario, model, start;
+  std::string scenario, model, start, db;
   double min_success = 0.5;
   std::uint64_t seed = 1;
   std::size_t moves = 400;  // of a quick training phase when no model is given
@@ -148,6 +171,16 @@ void run_show(const ShowArguments& arguments) {
   if (!arguments.model.empty()) {
     mem = planning::MotionErrorModel::read(read_file(mem_path(arguments.model), "--model"));
     counts = planning::FeasibilityCounts::read(read_file(fm_path(arguments.model), "--model"));
+  } else if (!arguments.db.empty()) {
+    std::optional<daemon::PlannerModels> stored;
+    try {
+      stored = daemon::load_planner_models(db::Store(arguments.db, db::OpenMode::MustExist), scene.name);
+    } catch (const std::runtime_error& error) {
+      throw PlanUsageError(std::string("--db: ") + error.what());
+    }
+    if (!stored) throw PlanUsageError("--db: " + arguments.db + " holds no planner models for scenario '" + scene.name + "'");
+    mem = std::move(stored->motion_error);
+    counts = std::move(stored->feasibility);
   } else {
     planner_training::TrainingPhaseOptions options;
     options.moves = arguments.moves;
@@ -201,6 +234,8 @@ void add_plan_command(CLI::App& app) {
   train->add_option("--moves", train_arguments->moves, "Moves between random target poses")->check(CLI::Range(20, 100000));
   train->add_option("--seed", train_arguments->seed, "Seed of the training phase");
   train->add_option("--out", train_arguments->out, "Write PREFIX.mem.yml and PREFIX.fm.yml");
+  train->add_option("--db", train_arguments->db, "Store the MEM and FM in this SQLite store (created if missing), "
+                                                 "keyed by the scenario's name, where `autocolor serve` finds them");
   train->add_flag("--json", train_arguments->json_output, "Print the report as JSON");
   train->callback([train_arguments] { run_train(*train_arguments); });
 
@@ -209,6 +244,8 @@ void add_plan_command(CLI::App& app) {
   show->add_option("--scenario", show_arguments->scenario, "Scenario file")->required()->check(CLI::ExistingFile);
   show->add_option("--start", show_arguments->start, "Start pose X,Y,THETA (mm, mm, degrees)")->required();
   show->add_option("--model", show_arguments->model, "PREFIX of `plan train --out` (else a quick training phase)");
+  show->add_option("--db", show_arguments->db, "Store holding the models of `plan train --db` (instead of --model)")
+      ->excludes("--model");
   show->add_option("--min-success", show_arguments->min_success, "Least success probability of a path")
       ->check(CLI::Range(0.0, 1.0));
   show->add_option("--seed", show_arguments->seed, "Seed of the quick training phase");

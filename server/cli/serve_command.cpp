@@ -20,6 +20,7 @@
 #include "robot/sources/video_source.hpp"
 #include "server/daemon/baseline.hpp"
 #include "server/daemon/daemon.hpp"
+#include "server/daemon/learning_planner.hpp"
 #include "server/daemon/resource_paths.hpp"
 #include "server/daemon/simulated_source.hpp"
 #include "server/daemon/store_persistence.hpp"
@@ -48,6 +49,9 @@ struct ServeArguments {
   std::string token;
   std::string web_root;
   std::uint64_t seed = 1;
+  bool baseline = false;
+  std::string adapt = "both";
+  std::string planner_models;  // PREFIX of `plan train --out`; else the store's
 };
 
 // SIGINT and SIGTERM are blocked in every thread and taken by sigwait in the main one, so no handler runs
@@ -128,7 +132,10 @@ void run_serve(const ServeArguments& arguments) {
   options.web_root = web_root;
   options.loop.speed = arguments.speed;
   options.seed = arguments.seed;
+  options.baseline = arguments.baseline;
+  options.loop.adapter.mode = *agent::adapt_mode_from_name(arguments.adapt);  // CLI11 checked the name
   if (const std::string error = daemon::validation_error(options); !error.empty()) throw UsageError(error);
+  if (arguments.baseline && arguments.source != "sim") throw UsageError("--baseline needs --source sim");
 
   const scenario::Scenario scenario = scenario::load_scenario(scenario_path);
   Source source = open_source(arguments, scenario, scenario_path);
@@ -141,14 +148,27 @@ void run_serve(const ServeArguments& arguments) {
       {"serve", source.simulation ? scenario_path.string() : source.description, arguments.seed,
        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count()});
 
-  std::cout << "autocolor serve: " << source.description << " (seed " << arguments.seed << ", speed ×"
-            << arguments.speed << ")\n"
-            << "  database   " << db_path.string() << "\n";
-  if (source.simulation) {
-    std::cout << "  learning   " << daemon::kBaselineOrigin << " (" << daemon::kBaselineFrameCount
-              << " frames) until autonomous learning lands\n";
+  // The global planner's models: from files when given, else from the store (`plan train --db`).
+  std::optional<daemon::PlannerModels> planner_models;
+  try {
+    planner_models = arguments.planner_models.empty() ? daemon::load_planner_models(store, scenario.name)
+                                                      : daemon::load_planner_model_files(arguments.planner_models);
+  } catch (const daemon::PlannerModelError& error) {
+    throw UsageError(std::string(arguments.planner_models.empty() ? "--db: " : "--planner-models: ") + error.what());
   }
-  std::cout << std::flush;
+
+  std::cout << "autocolor serve: " << source.description << " (seed " << arguments.seed << ", speed ×"
+            << arguments.speed << ", adaptation " << arguments.adapt << ")\n"
+            << "  database   " << db_path.string() << "\n"
+            << "  learning   "
+            << (arguments.baseline ? std::string(daemon::kBaselineOrigin) + " at the start, then autonomous"
+                                   : std::string("autonomous"))
+            << ", planned by "
+            << (planner_models ? "the global planner (models from " + planner_models->origin + ")"
+                               : "the structure-derived plan (no planner models for scenario '" + scenario.name +
+                                     "' in the store: `autocolor plan train --scenario FILE --db DB` puts them there)")
+            << "\n"
+            << std::flush;
 
   const sigset_t stop_signals = block_stop_signals();
   daemon::DaemonParts parts;
@@ -158,6 +178,7 @@ void run_serve(const ServeArguments& arguments) {
   parts.field = scenario.field;
   parts.start_pose = source.start_pose;
   parts.on_event = [&event_writer](const daemon::Event& event) { event_writer.enqueue(event); };
+  parts.planner_models = std::move(planner_models);
   daemon::Daemon server(options, std::move(parts));
 
   std::cout << "  color map  " << server.starting_map() << "\n"
@@ -199,6 +220,13 @@ void add_serve_command(CLI::App& app) {
   serve->add_option("--token", arguments->token, "Secret for mutating calls and the stream");
   serve->add_option("--web-root", arguments->web_root, "Folder holding the dashboard (public/ and node_modules/)");
   serve->add_option("--seed", arguments->seed, "Seed of the simulation and learning")->capture_default_str();
+  serve->add_flag("--baseline", arguments->baseline,
+                  "Simulated source: start from a map trained on simulator labels instead of learning the colors");
+  serve->add_option("--adapt", arguments->adapt, "Illumination adaptation (Algorithm 1): none, minor, major or both")
+      ->check(CLI::IsMember({"none", "minor", "major", "both"}))
+      ->capture_default_str();
+  serve->add_option("--planner-models", arguments->planner_models,
+                    "PREFIX of `autocolor plan train --out PREFIX` (default: the models in the store, if any)");
   serve->callback([arguments] {
     try {
       run_serve(*arguments);

@@ -18,14 +18,19 @@ autocolor_library(daemon
     http_api.cpp
     illumination_catalog.cpp
     image_encoding.cpp
+    illumination_writer.cpp
     jobs.cpp
+    learn_job.cpp
+    learning_planner.cpp
+    loop_support.cpp
     metrics.cpp
-    relearn_job.cpp
     resource_paths.cpp
     robot_loop.cpp
+    session_learner.cpp
     simulated_source.cpp
     store_persistence.cpp
     stream_channels.cpp
-  PUBLIC autocolor::agent autocolor::color autocolor::illumination autocolor::sim autocolor::store
+  PUBLIC autocolor::agent autocolor::color autocolor::illumination autocolor::learning autocolor::planning autocolor::sim
+         autocolor::store
   PRIVATE autocolor_live_stream PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
 set_source_files_properties(resource_paths.cpp PROPERTIES COMPILE_DEFINITIONS "AUTOCOLOR_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

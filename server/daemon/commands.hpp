@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "server/daemon/illumination_catalog.hpp"
+#include "server/daemon/learn_ticket.hpp"
 #include "server/daemon/simulation_access.hpp"
 
 namespace autocolor::daemon {
@@ -19,13 +20,20 @@ struct ChangeLighting {
   double duration_s = 0;
 };
 
-// A learned (or relearned) illumination: the loop starts using its color map and tests against it.
+// A stored illumination chosen by hand: the loop's adapter is rebuilt with it in use.
 struct UseIllumination {
   std::shared_ptr<const IlluminationEntry> illumination;
   std::string reason;  // for the event log
 };
 
-using Command = std::variant<ChangeLighting, UseIllumination>;
+// Run a learning session for the light of the moment (Algorithm 2) and use what it learns; the ticket hears
+// its progress and outcome. `name` is the new illumination's (empty: the loop names it).
+struct LearnIllumination {
+  std::string name;
+  std::shared_ptr<LearnTicket> ticket;
+};
+
+using Command = std::variant<ChangeLighting, UseIllumination, LearnIllumination>;
 
 // Many producers, one consumer (the loop); bounded so a flood of requests cannot grow memory.
 class CommandQueue {

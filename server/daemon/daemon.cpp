@@ -6,6 +6,8 @@
 
 #include "server/daemon/baseline.hpp"
 #include "server/daemon/http_api.hpp"
+#include "server/daemon/illumination_writer.hpp"
+#include "server/daemon/learn_job.hpp"
 #include "server/daemon/live_stream.hpp"
 #include "server/daemon/stream_channels.hpp"
 
@@ -30,6 +32,7 @@ std::string validation_error(const DaemonOptions& options) {
            "and the stream need it";
   }
   if (!(options.loop.speed > 0 && options.loop.speed <= 100)) return "--speed must lie in (0, 100]";
+  if (const std::string error = options.loop.validation_error(); !error.empty()) return error;
   if (options.http_port != 0 && options.http_port == options.ws_port) return "--http-port and --ws-port must differ";
   return {};
 }
@@ -42,45 +45,64 @@ struct Daemon::Impl {
   EventLog events;
   Metrics metrics;
   IlluminationCatalog catalog;
+  IlluminationWriter writer;
   JobRunner jobs;
+  LearningPlanner planner;
   std::string starting_map;
   std::unique_ptr<RobotLoop> loop;
   std::unique_ptr<LiveStreamServer> stream;
   std::unique_ptr<HttpApi> http;
 
   Impl(const DaemonOptions& opts, DaemonParts p)
-      : options(opts), parts(std::move(p)), catalog(parts.persistence) {}
+      : options(opts),
+        parts(std::move(p)),
+        catalog(parts.persistence),
+        writer(catalog),
+        planner(*parts.field, std::move(parts.planner_models)) {}
 
-  // The simulated source starts from a baseline learned from its labels (until Algorithm 2 lands), reused
-  // from the store when the same light was learned before; other sources start from the newest stored map.
-  std::shared_ptr<const IlluminationEntry> starting_illumination() {
-    if (parts.simulation) {
-      const Lighting lighting = parts.simulation->lighting();
-      const std::string name = baseline_name(lighting);
-      if (auto stored = catalog.find_by_name(name)) {
-        starting_map = kBaselineOrigin + std::string(" (stored, '") + name + "')";
-        return stored;
-      }
-      const auto frames = parts.simulation->render_labelled_frames(lighting, kBaselineFrameCount, options.seed);
-      LearnedIllumination learned = learn_from_labelled_frames(frames, options.seed);
-      IlluminationEntry entry;
-      entry.name = name;
-      entry.created_unix_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-      entry.created_robot_s = parts.robot->now();
-      entry.learned_how = "labelled";
-      entry.origin = kBaselineOrigin;
-      entry.statistics = learned.statistics;
-      entry.color_map = learned.color_map;
-      starting_map = kBaselineOrigin + std::string(" (") + std::to_string(kBaselineFrameCount) + " frames, '" + name + "')";
-      return catalog.add(std::move(entry));
+  // With --baseline the simulated source starts from a map trained on its labels, reused from the store when
+  // the same light was learned before.
+  std::shared_ptr<const IlluminationEntry> baseline_illumination() {
+    const Lighting lighting = parts.simulation->lighting();
+    const std::string name = baseline_name(lighting);
+    if (auto stored = catalog.find_by_name(name)) {
+      starting_map = kBaselineOrigin + std::string(" (stored, '") + name + "')";
+      return stored;
+    }
+    const auto frames = parts.simulation->render_labelled_frames(lighting, kBaselineFrameCount, options.seed);
+    LearnedIllumination learned = learn_from_labelled_frames(frames, options.seed);
+    IlluminationEntry entry;
+    entry.name = name;
+    entry.created_unix_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    entry.created_robot_s = parts.robot->now();
+    entry.learned_how = "labelled";
+    entry.origin = kBaselineOrigin;
+    entry.statistics = learned.statistics;
+    entry.color_map = learned.color_map;
+    starting_map = kBaselineOrigin + std::string(" (") + std::to_string(kBaselineFrameCount) + " frames, '" + name + "')";
+    return catalog.add(std::move(entry));
+  }
+
+  // What the loop starts with: the baseline when asked for, else what is stored (the newest in use), else nothing
+  // and a learn job, so that the robot learns its colors by itself.
+  void choose_start() {
+    if (options.baseline && parts.simulation) {
+      loop->prefer(baseline_illumination()->id);
+      return;
     }
     const auto entries = catalog.entries();
-    if (entries.empty()) {
-      starting_map = "no color map yet";
-      return nullptr;
+    if (!entries.empty()) {
+      starting_map = "stored illuminations (" + std::to_string(entries.size()) + "), the newest in use";
+      return;
     }
-    starting_map = "stored illumination '" + entries.back()->name + "'";
-    return entries.back();
+    if (!parts.robot->describe().can_move) {
+      starting_map = "no color map yet (this source cannot move to learn one: import one)";
+      return;
+    }
+    auto ticket = std::make_shared<LearnTicket>();
+    const auto job = start_learn_job(jobs, "no color knowledge yet", ticket);
+    commands.push(LearnIllumination{"", ticket});
+    starting_map = "no color knowledge: learning its colors autonomously (job " + std::to_string(job->id) + ")";
   }
 };
 
@@ -88,16 +110,17 @@ Daemon::Daemon(const DaemonOptions& options, DaemonParts parts) {
   if (const std::string error = validation_error(options); !error.empty()) throw std::invalid_argument(error);
   if (!parts.robot) throw std::invalid_argument("the daemon needs a robot");
   if (!parts.field) throw std::invalid_argument("the daemon needs the field the robot is on");
+  if (options.baseline && !parts.simulation) throw std::invalid_argument("--baseline needs the simulated source");
   impl_ = std::make_unique<Impl>(options, std::move(parts));
   Impl& d = *impl_;
   if (d.parts.on_event) d.events.set_listener(d.parts.on_event);
-  auto start = d.starting_illumination();
 
   LoopOptions loop_options = options.loop;
   loop_options.seed = options.seed;
-  d.loop = std::make_unique<RobotLoop>(*d.parts.robot, d.parts.simulation, LoopWorld{*d.parts.field, d.parts.start_pose},
-                                       loop_options, LoopChannels{d.commands, d.snapshots, d.events, d.metrics, d.catalog});
-  d.loop->use(start);
+  d.loop = std::make_unique<RobotLoop>(
+      *d.parts.robot, d.parts.simulation, LoopWorld{*d.parts.field, d.parts.start_pose}, loop_options,
+      LoopChannels{d.commands, d.snapshots, d.events, d.metrics, d.catalog, d.writer, d.jobs}, d.planner);
+  d.choose_start();
 
   LiveStreamOptions stream_options;
   stream_options.address = options.listen_address;
@@ -110,7 +133,7 @@ Daemon::Daemon(const DaemonOptions& options, DaemonParts parts) {
   d.http = std::make_unique<HttpApi>(http_options, ApiContext{d.snapshots, d.commands, d.events, d.metrics, d.catalog,
                                                               d.jobs, d.parts.simulation, d.stream.get(),
                                                               d.parts.field ? &*d.parts.field : nullptr,
-                                                              options.loop.speed, options.seed});
+                                                              options.loop.speed, d.parts.robot->describe().can_move});
   d.events.append(EventLevel::Info, "daemon", "started with " + d.starting_map);
   d.loop->start();
 }
@@ -124,8 +147,8 @@ std::string Daemon::starting_map() const { return impl_->starting_map; }
 void Daemon::stop() {
   if (!impl_) return;
   impl_->http->stop();
+  impl_->loop->stop();  // a learning session stops at its next frame, and its job fails
   impl_->jobs.join();
-  impl_->loop->stop();
   impl_->stream->stop();
 }
 

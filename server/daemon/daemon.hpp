@@ -13,6 +13,7 @@
 #include "core/world/field.hpp"
 #include "server/daemon/event_log.hpp"
 #include "server/daemon/illumination_catalog.hpp"
+#include "server/daemon/learning_planner.hpp"
 #include "server/daemon/robot_loop.hpp"
 
 namespace autocolor::daemon {
@@ -26,6 +27,9 @@ struct DaemonOptions {
   std::size_t max_body_bytes = 8u << 20;
   LoopOptions loop;
   std::uint64_t seed = 1;
+  // The simulated robot starts from a map trained on simulator labels (the paper's hand-labelled baseline)
+  // instead of learning its colors itself.
+  bool baseline = false;
 };
 
 // Options that make no sense together, named; empty when valid.
@@ -39,12 +43,14 @@ struct DaemonParts {
   std::optional<world::FieldStructure> field;          // the field the robot is on (simulation: the scenario's); required
   std::optional<world::Pose2D> start_pose;             // where the particle filter starts; none: anywhere on the field
   std::function<void(const Event&)> on_event;          // sees every event (the store's writer); may be empty
+  std::optional<PlannerModels> planner_models;         // the global planner's; none: structure-derived plans
 };
 
 class Daemon {
  public:
-  // Builds the starting color map (see docs/daemon.md), then starts the loop, the HTTP server and the
-  // stream. Throws std::invalid_argument for invalid options and std::runtime_error when a port is taken.
+  // Starts the loop, the HTTP server and the stream. On an empty store a robot that can move starts with no
+  // color knowledge and a learn job (docs/daemon.md). Throws std::invalid_argument for invalid options,
+  // PlannerModelError for models that do not fit the field and std::runtime_error when a port is taken.
   Daemon(const DaemonOptions& options, DaemonParts parts);
   ~Daemon();
 

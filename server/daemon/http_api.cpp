@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/daemon/colormap_slice.hpp"
-#include "server/daemon/relearn_job.hpp"
+#include "server/daemon/learn_job.hpp"
 
 namespace autocolor::daemon {
 namespace {
@@ -219,20 +219,11 @@ struct HttpApi::Impl {
     send_json(res, 200, body);
   }
 
+  // A learning session for the light of the moment, run by the loop (it drives the robot) as one job.
   void learn(const httplib::Request& req, httplib::Response& res) {
     if (!authorised(req, res)) return;
     auto body = json_object_body(req, res);
     if (!body) return;
-    if (!context.simulation) {
-      send_error(res, 409, "unsupported_source",
-                 "learning needs the simulated source until autonomous learning (Algorithm 2) lands");
-      return;
-    }
-    auto snapshot = context.snapshots.latest();
-    if (!snapshot || !snapshot->lighting) {
-      send_error(res, 409, "not_ready", "the loop has not produced a frame yet; try again in a moment");
-      return;
-    }
     std::string name;
     if (body->contains("name")) {
       if (!(*body)["name"].is_string() || (*body)["name"].get<std::string>().empty() ||
@@ -241,27 +232,35 @@ struct HttpApi::Impl {
         return;
       }
       name = (*body)["name"];
-    } else {
-      char text[96];
-      std::snprintf(text, sizeof text, "relearned %.0f lux %.0f K at %.1f s", snapshot->lighting->lux,
-                    snapshot->lighting->cct_k, snapshot->robot_time_s);
-      name = text;
     }
-    if (context.catalog.find_by_name(name)) {
+    for (const auto& [key, value] : body->items()) {
+      if (key != "name") {
+        send_error(res, 400, "invalid_request", "unknown field '" + key + "' (learn takes only 'name')");
+        return;
+      }
+    }
+    if (!context.can_learn) {
+      send_error(res, 409, "unsupported_source", "learning walks the robot; this source cannot move");
+      return;
+    }
+    if (!name.empty() && context.catalog.find_by_name(name)) {
       send_error(res, 409, "duplicate_name", "an illumination named '" + name + "' exists");
       return;
     }
-    const std::uint64_t seed = context.seed + snapshot->sequence * 7919;
-    auto job = context.jobs.start(
-        "learn", relearn_description(*snapshot->lighting),
-        make_relearn_job(*context.simulation, *snapshot->lighting, name, snapshot->robot_time_s, seed, context.catalog,
-                         context.commands, context.events));
+    auto ticket = std::make_shared<LearnTicket>();
+    auto job = start_learn_job(context.jobs, "asked over REST", ticket);
     if (!job) {
       send_error(res, 409, "busy", "a learning job is running; wait for it (GET /api/v1/jobs)");
       return;
     }
-    context.events.append(EventLevel::Info, "api", "learn job " + std::to_string(job->id) + " started: " + job->description,
-                          snapshot->robot_time_s);
+    if (!context.commands.push(LearnIllumination{name, ticket})) {
+      ticket->fail("the loop's command queue was full");
+      send_error(res, 503, "busy", "the loop's command queue is full; try again");
+      return;
+    }
+    const auto snapshot = context.snapshots.latest();
+    context.events.append(EventLevel::Info, "api", "learn job " + std::to_string(job->id) + " started",
+                          snapshot ? snapshot->robot_time_s : 0);
     res.set_header("Location", "/api/v1/jobs/" + std::to_string(job->id));
     send_json(res, 202, {{"job", job_json(*job)}});
   }

@@ -26,8 +26,8 @@ struct HttpOptions {
   std::size_t max_body_bytes = 8u << 20;
 };
 
-// Everything the handlers touch; all thread-safe. `simulation` may be null (then lighting and learning
-// answer 409); only its render_labelled_frames() is called, from the job thread.
+// Everything the handlers touch; all thread-safe. `simulation` may be null (then lighting answers 409); the
+// handlers only test whether it is there.
 struct ApiContext {
   SnapshotBox& snapshots;
   CommandQueue& commands;
@@ -39,7 +39,7 @@ struct ApiContext {
   const LiveStreamServer* stream = nullptr;  // for client figures; may be null
   const world::FieldStructure* field = nullptr;  // the field the robot is given, for the map; may be null
   double speed = 1.0;
-  std::uint64_t seed = 0;
+  bool can_learn = true;  // the robot can move (learning walks it); else POST /learn answers 409
 };
 
 class HttpApi {

@@ -22,7 +22,8 @@ struct IlluminationEntry {
   std::string name;
   double created_unix_s = 0;
   double created_robot_s = 0;
-  std::string learned_how;  // "labelled", "autonomous", "imported", "minor-revision"
+  std::string learned_how;  // "labelled", "autonomous", "imported", "minor_revision" (db::name_of(LearnedHow))
+  std::optional<IlluminationId> revision_of;  // minor_revision: the illumination it revises, while stored
   std::string origin;       // one line for people, e.g. "baseline map from simulator labels"
   std::shared_ptr<const illumination::IlluminationModel> statistics;
   std::shared_ptr<const color::ColorMap> color_map;

@@ -1,7 +1,8 @@
 #pragma once
 // The loop thread: owns the robot, paces itself at the camera's rate (× a speed factor in simulation),
 // applies queued commands between frames, runs the per-frame pipeline (agent::LocalizingRobot: vision and the
-// particle filter, then the illumination test) and publishes a snapshot per frame.
+// particle filter; then Algorithm 1 through agent::IlluminationAdapter) and publishes a snapshot per frame.
+// Learning sessions (Algorithm 2) run on it too, through the same localizing robot, frame by frame.
 
 #include <atomic>
 #include <cstdint>
@@ -9,11 +10,16 @@
 #include <optional>
 #include <thread>
 
+#include "core/agent/illumination_adapter.hpp"
 #include "core/agent/robot.hpp"
+#include "core/learning/learning_session.hpp"
 #include "core/world/field.hpp"
 #include "server/daemon/commands.hpp"
 #include "server/daemon/event_log.hpp"
 #include "server/daemon/illumination_catalog.hpp"
+#include "server/daemon/illumination_writer.hpp"
+#include "server/daemon/jobs.hpp"
+#include "server/daemon/learning_planner.hpp"
 #include "server/daemon/metrics.hpp"
 #include "server/daemon/snapshot.hpp"
 
@@ -21,10 +27,19 @@ namespace autocolor::daemon {
 
 struct LoopOptions {
   double speed = 1.0;                    // simulated seconds per wall second (simulated sources only)
-  double illumination_test_period_s = 0.5;  // robot time between major-change tests (Algorithm 1)
-  bool wander = true;                    // walk a square and sweep the head while no planner drives the robot
-  std::uint64_t seed = 1;                // of the particle filter's generator
+  bool wander = true;                    // walk a square and sweep the head when not learning
+  std::uint64_t seed = 1;                // of the particle filter's and the learning sessions' generator
   std::size_t max_streamed_particles = 200;  // the snapshot carries an even subsample of the filter's particles
+  agent::IlluminationAdapterOptions adapter;  // Algorithm 1 (mode, 0.5 s test period, minor-change detector)
+  // A minor revision of the map in use is stored at most this often (robot time), and when the loop leaves it.
+  double revision_period_s = 5.0;
+  learning::SessionOptions session;
+  // A new illumination the adapter finds within this much robot time after the last session ended is not
+  // learned (the adapter reports the learning failed and keeps the map in use): a guard against relearning
+  // over and over when the learned statistics do not cover what the robot sees next.
+  double min_adapter_session_interval_s = 120;
+
+  std::string validation_error() const;  // empty when valid
 };
 
 // Where the robot is and what it may see: the particle filter starts at `start_pose` (the paper's known start,
@@ -41,30 +56,34 @@ struct LoopChannels {
   EventLog& events;
   Metrics& metrics;
   IlluminationCatalog& catalog;
+  IlluminationWriter& writer;
+  JobRunner& jobs;  // a learning the adapter starts shows as a job
 };
 
 class RobotLoop {
  public:
-  // `simulation` is null for real sources. Both must outlive the loop.
+  // `simulation` is null for real sources. Everything given must outlive the loop.
   RobotLoop(agent::Robot& robot, SimulationAccess* simulation, LoopWorld world, const LoopOptions& options,
-            LoopChannels channels);
+            LoopChannels channels, const LearningPlanner& planner);
   ~RobotLoop();
 
-  // The illumination whose color map the loop starts with; call before start().
-  void use(std::shared_ptr<const IlluminationEntry> illumination);
+  // The stored illumination in use at the start (the adapter knows every stored one); call before start().
+  // Without one, the newest stored illumination; with none stored, no colors are known until one is learned.
+  void prefer(IlluminationId illumination) { preferred_ = illumination; }
   void start();
-  // Stops the thread after the frame in progress; idempotent.
+  // Stops the thread after the frame in progress (a learning session stops at its next frame); idempotent.
   void stop();
 
  private:
-  void run();
+  class Run;
 
   agent::Robot& robot_;
   SimulationAccess* simulation_;
   LoopWorld world_;
   LoopOptions options_;
   LoopChannels channels_;
-  std::shared_ptr<const IlluminationEntry> initial_;
+  const LearningPlanner& planner_;
+  std::optional<IlluminationId> preferred_;
   std::atomic<bool> stop_requested_{false};
   std::thread thread_;
 };

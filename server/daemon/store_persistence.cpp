@@ -45,6 +45,7 @@ IlluminationEntry StorePersistence::load(IlluminationId id) const {
   entry.created_unix_s = static_cast<double>(stored->summary.created.wall_time_ms) / 1000.0;
   entry.created_robot_s = stored->summary.created.robot_time_s;
   entry.learned_how = db::name_of(stored->summary.learned.how);
+  entry.revision_of = stored->summary.learned.revision_of;
   entry.origin = origin_of(stored->summary);
   entry.statistics = std::make_shared<const illumination::IlluminationModel>(std::move(stored->statistics));
   entry.color_map = std::make_shared<const color::ColorMap>(std::move(stored->color_map));
@@ -61,7 +62,7 @@ IlluminationId StorePersistence::insert(const IlluminationEntry& entry) {
   return store_.insert_illumination(db::NewIllumination{
       entry.name,
       {entry.created_robot_s, static_cast<std::int64_t>(std::llround(entry.created_unix_s * 1000))},
-      {learned_how_from(entry.learned_how), std::nullopt},
+      {learned_how_from(entry.learned_how), entry.revision_of},
       *entry.statistics,
       *entry.color_map});
 }

@@ -2,7 +2,7 @@
 # They need node and the npm packages of web/ (scripts/install-deps.sh installs both) and, for the browser
 # test, Debian's chromium.
 find_program(NODE_EXECUTABLE node REQUIRED)
-foreach(name rest bad_input protocol browser kill_restart folder_source)
+foreach(name rest bad_input protocol browser kill_restart folder_source learning)
   add_test(NAME daemon_${name} COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/${name}_test.mjs)
   set_tests_properties(daemon_${name} PROPERTIES
     TIMEOUT 300

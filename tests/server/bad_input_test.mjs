@@ -8,11 +8,13 @@ import { after, before, test } from "node:test";
 import { json, runToFailure, startDaemon, temporaryFolder } from "./daemon_process.mjs";
 
 let daemon;
-before(async () => { daemon = await startDaemon(); });
+before(async () => { daemon = await startDaemon({ args: ["--baseline"] }); });
 after(async () => { await daemon?.stop(); });
 
 const send = (method, path, body, headers = {}) => fetch(daemon.base + path, { method, headers, body });
-const illuminationCount = async () => (await json(await send("GET", "/api/v1/illuminations"))).illuminations.length;
+// Minor revisions the adapter may store meanwhile are not what these tests are about.
+const illuminationCount = async () =>
+  (await json(await send("GET", "/api/v1/illuminations"))).illuminations.filter((i) => i.learned_how !== "minor_revision").length;
 
 async function expectError(response, status, code) {
   assert.equal(response.status, status);
@@ -102,6 +104,27 @@ test("a database file that is not ours, or corrupt, is a clear start-up error", 
   assert.notEqual(result.code, 0);
   assert.match(result.output, /error: .*notes\.sqlite/);
   assert.doesNotMatch(result.output, /terminate called|Aborted|core dumped/);
+});
+
+test("bad learning and adaptation options are clear start-up errors", async () => {
+  const db = () => path.join(temporaryFolder(), "s.sqlite");
+  const common = ["--http-port", "0", "--ws-port", "0"];
+  const missing = await runToFailure([...common, "--db", db(), "--planner-models", "/nonexistent/models"]);
+  assert.equal(missing.code, 2);
+  assert.match(missing.output, /--planner-models: .*cannot read \/nonexistent\/models\.mem\.yml/);
+  const folder = temporaryFolder();
+  writeFileSync(path.join(folder, "m.mem.yml"), "not a model\n");
+  writeFileSync(path.join(folder, "m.fm.yml"), "not counts either\n");
+  const garbled = await runToFailure([...common, "--db", db(), "--planner-models", path.join(folder, "m")]);
+  assert.equal(garbled.code, 2);
+  assert.match(garbled.output, /--planner-models: planner models .*m\.\{mem,fm\}\.yml/);
+  assert.doesNotMatch(garbled.output, /terminate called|Aborted|core dumped/);
+  const mode = await runToFailure([...common, "--db", db(), "--adapt", "sideways"]);
+  assert.notEqual(mode.code, 0);
+  assert.match(mode.output, /--adapt/);
+  const baseline = await runToFailure([...common, "--db", db(), "--baseline", "--source", "folder", "--folder", folder]);
+  assert.equal(baseline.code, 2);
+  assert.match(baseline.output, /--baseline needs --source sim/);
 });
 
 test("a non-loopback address without a token refuses to start", async () => {

@@ -1,5 +1,6 @@
-// The dashboard in Debian's chromium (playwright-core): the page loads, the camera image changes, the
-// JS-distance plot gets points, and the relearn button starts a job whose progress shows.
+// The dashboard in Debian's chromium (playwright-core): on an empty store the page shows the robot's own learn
+// job with its progress and the planned path on the field map; then the camera image changes, the JS-distance
+// plot gets points, a lighting preset reaches the simulator, and the learn button starts a job whose progress shows.
 import assert from "node:assert/strict";
 import { after, before, test } from "node:test";
 
@@ -9,7 +10,7 @@ const { chromium } = requireFromWeb("playwright-core");
 
 let daemon, browser;
 before(async () => {
-  daemon = await startDaemon();
+  daemon = await startDaemon({ args: ["--speed", "20"] });
   browser = await chromium.launchPersistentContext(temporaryFolder(), {
     executablePath: process.env.AUTOCOLOR_CHROMIUM ?? "/usr/bin/chromium",
     headless: true,
@@ -23,13 +24,18 @@ after(async () => {
   await daemon?.stop();
 });
 
-test("the dashboard shows live images, plot points, the estimate, a lighting preset and a relearn job's progress", { timeout: 120000 }, async () => {
+test("the dashboard shows learning, live images, plot points, the estimate, a lighting preset and a learn job's progress", { timeout: 280000 }, async () => {
   const page = await browser.newPage();
   const errors = [];
   page.on("pageerror", (error) => errors.push(error.message));
   await page.goto(daemon.base + "/", { waitUntil: "load" });
   await page.waitForSelector('#connection[data-state="connected"]', { timeout: 20000 });
-  await page.waitForFunction(() => document.getElementById("map-origin").textContent.includes("baseline map from simulator labels"),
+
+  // The learn job the daemon started on the empty store, its planned path drawn, then its colors in use.
+  await page.waitForSelector("#job:not([hidden])", { timeout: 20000 });
+  await page.waitForFunction(() => window.autocolor.fieldMap.path.length === 4, null, { timeout: 60000 });
+  await page.waitForFunction(() => /succeeded/.test(document.getElementById("job-text").textContent), null, { timeout: 150000 });
+  await page.waitForFunction(() => document.getElementById("map-origin").textContent.includes("map learned autonomously"),
                              null, { timeout: 20000 });
 
   await page.waitForFunction(() => window.autocolor.camera.imagesShown >= 2, null, { timeout: 20000 });
@@ -46,17 +52,15 @@ test("the dashboard shows live images, plot points, the estimate, a lighting pre
   await page.click('#lighting-presets button[data-preset="dim"]');
   await page.waitForFunction(() => /light 500 lux, 3500 K/.test(document.getElementById("current-illumination").textContent), null, { timeout: 20000 });
 
-  await page.waitForFunction(() => document.querySelectorAll("#illuminations tbody tr").length === 1, null, { timeout: 10000 });
+  // A learn job asked for by hand (the dimmed light may already have started one of the adapter's own: then
+  // the button's request is refused and that job is followed instead).
+  await page.waitForFunction(() => !document.getElementById("relearn").disabled, null, { timeout: 150000 });
+  const rows = await page.evaluate(() => document.querySelectorAll("#illuminations tbody tr").length);
   await page.click("#relearn");
-  await page.waitForSelector("#job:not([hidden])", { timeout: 5000 });
-  // On an idle machine the job can finish between two of the page's 300 ms polls, so the running state
-  // is seen with the progress the job had when it was accepted, then the finished job at 100%.
-  await page.waitForFunction(() => {
-    const value = Number(document.getElementById("job-progress").value);
-    return value < 1 && /running/.test(document.getElementById("job-text").textContent);
-  }, null, { timeout: 30000, polling: 10 });
-  await page.waitForFunction(() => /succeeded/.test(document.getElementById("job-text").textContent), null, { timeout: 60000 });
+  await page.waitForFunction(() => /job \d+: running/.test(document.getElementById("job-text").textContent), null,
+                             { timeout: 30000, polling: 10 });
+  await page.waitForFunction(() => /succeeded/.test(document.getElementById("job-text").textContent), null, { timeout: 150000 });
   assert.equal(await page.evaluate(() => Number(document.getElementById("job-progress").value)), 1);
-  await page.waitForFunction(() => document.querySelectorAll("#illuminations tbody tr").length === 2, null, { timeout: 10000 });
+  await page.waitForFunction((n) => document.querySelectorAll("#illuminations tbody tr").length > n, rows, { timeout: 10000 });
   assert.deepEqual(errors, []);
 });

@@ -1,5 +1,6 @@
 // kill -9 at any moment, then restart: the database passes PRAGMA integrity_check and every illumination
-// stored before is there, none half-written.
+// stored before is there, none half-written. The robot learns its first illumination itself (an empty store),
+// then is killed during a second learning session.
 import assert from "node:assert/strict";
 import { execFileSync } from "node:child_process";
 import path from "node:path";
@@ -15,14 +16,18 @@ async function learn(daemon, name) {
   return (await json(response)).job;
 }
 
-test("SIGKILL during learning and event writes, then restart", { timeout: 240000 }, async () => {
+test("SIGKILL during learning and event writes, then restart", { timeout: 280000 }, async () => {
   const db = path.join(temporaryFolder(), "store.sqlite");
-  let daemon = await startDaemon({ db });
-  const job = await learn(daemon, "before the kill");
-  await eventually(async () => (await json(await fetch(`${daemon.base}/api/v1/jobs/${job.id}`))).state === "succeeded",
-                   { timeoutMs: 90000, what: "the first learn job" });
+  const args = ["--speed", "20"];
+  let daemon = await startDaemon({ db, args });
+  const [first] = (await json(await fetch(`${daemon.base}/api/v1/jobs`))).jobs;
+  const done = await eventually(async () => {
+    const job = await json(await fetch(`${daemon.base}/api/v1/jobs/${first.id}`));
+    return job.state === "running" ? null : job;
+  }, { timeoutMs: 150000, what: "the first learn job" });
+  assert.equal(done.state, "succeeded", done.result);
   const stored = (await illuminations(daemon)).map((i) => i.name).sort();
-  assert.equal(stored.length, 2);
+  assert.ok(stored.length >= 1);
 
   // Kill while a second job runs and lighting events are being written.
   await learn(daemon, "killed while learning");
@@ -33,14 +38,20 @@ test("SIGKILL during learning and event writes, then restart", { timeout: 240000
 
   assert.equal(execFileSync("sqlite3", [db, "PRAGMA integrity_check;"]).toString().trim(), "ok");
 
-  daemon = await startDaemon({ db });
+  daemon = await startDaemon({ db, args });
   try {
     const after = await illuminations(daemon);
     const names = after.map((i) => i.name);
     for (const name of stored) assert.ok(names.includes(name), `${name} survived`);
-    for (const entry of after) assert.equal(entry.histograms, 30, `${entry.name} is whole`);
-    const status = await json(await fetch(`${daemon.base}/api/v1/status`));
-    assert.match(status.color_map_origin, /baseline map from simulator labels \(stored/);
+    for (const entry of after) {
+      assert.ok(entry.histograms >= 3, `${entry.name} has its statistics`);
+      assert.ok(entry.colors.length >= 1, `${entry.name} has its color models`);
+    }
+    const status = await eventually(async () => {
+      const s = await json(await fetch(`${daemon.base}/api/v1/status`));
+      return s.current_illumination ? s : null;
+    }, { what: "a stored illumination in use" });
+    assert.match(status.color_map_origin, /(map learned autonomously|map revised after a minor change) \(stored\)/);
   } finally {
     const stop = await daemon.stop("SIGTERM");
     assert.equal(stop.code, 0, "a clean stop on SIGTERM");

@@ -9,7 +9,7 @@ const { FoxgloveClient } = requireFromWeb("@foxglove/ws-protocol");
 const WebSocket = requireFromWeb("ws");
 
 let daemon;
-before(async () => { daemon = await startDaemon(); });
+before(async () => { daemon = await startDaemon({ args: ["--baseline"] }); });
 after(async () => { await daemon?.stop(); });
 
 function connect() {

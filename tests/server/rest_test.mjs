@@ -1,11 +1,12 @@
-// REST API of `autocolor serve` on a real loopback port (docs/api.md).
+// REST API of `autocolor serve` on a real loopback port (docs/api.md), started from the labelled baseline
+// (`--baseline`) so that colors are known from the first frame; learning_test.mjs covers autonomous learning.
 import assert from "node:assert/strict";
 import { after, before, test } from "node:test";
 
 import { eventually, json, startDaemon } from "./daemon_process.mjs";
 
 let daemon;
-before(async () => { daemon = await startDaemon(); });
+before(async () => { daemon = await startDaemon({ args: ["--baseline"] }); });
 after(async () => { await daemon?.stop(); });
 
 const get = (path) => fetch(daemon.base + path);
@@ -42,7 +43,8 @@ test("status carries the particle filter's estimate with its spread, near the tr
 });
 
 test("the baseline illumination is listed, in use, with a model for every field color it saw", async () => {
-  const { illuminations } = await json(await get("/api/v1/illuminations"));
+  // Minor revisions of the baseline (learned_how minor_revision) may join it if the adapter revised its map.
+  const illuminations = (await json(await get("/api/v1/illuminations"))).illuminations.filter((i) => i.learned_how !== "minor_revision");
   assert.equal(illuminations.length, 1);
   const [baseline] = illuminations;
   assert.equal(baseline.in_use, true);
@@ -88,40 +90,37 @@ test("events since a sequence return only newer ones", async () => {
 });
 
 test("a lighting step reaches the simulator and is logged", async () => {
-  const response = await post("/api/v1/lighting", { lux: 600, cct: 3000, mode: "step" });
+  // A small step: the light stays within the baseline's range, so the adapter does not set out to learn a new one.
+  const response = await post("/api/v1/lighting", { lux: 900, cct: 3450, mode: "step" });
   assert.equal(response.status, 202);
-  await eventually(async () => (await json(await get("/api/v1/status"))).lighting.lux === 600, { what: "600 lux" });
+  await eventually(async () => (await json(await get("/api/v1/status"))).lighting.lux === 900, { what: "900 lux" });
   const { events } = await json(await get("/api/v1/events?since=0"));
-  assert.ok(events.some((e) => /lighting → 600 lux, 3000 K/.test(e.message)));
+  assert.ok(events.some((e) => /lighting → 900 lux, 3450 K/.test(e.message)));
 });
 
-test("learn returns 202 with a job whose progress rises to a stored illumination in use", async () => {
-  const response = await post("/api/v1/learn", { name: "test relearn" });
-  assert.equal(response.status, 202);
-  const { job } = await json(response);
-  assert.match(job.description, /simulator-labelled frames/);
-  assert.equal((await post("/api/v1/learn", { name: "second" })).status, 409, "one job at a time");
-  let last = 0;
-  const done = await eventually(async () => {
-    const status = await json(await get(`/api/v1/jobs/${job.id}`));
-    assert.ok(status.progress >= last, "progress never falls");
-    last = status.progress;
-    return status.state === "succeeded" || status.state === "failed" ? status : null;
-  }, { timeoutMs: 60000, what: "the learn job" });
-  assert.equal(done.state, "succeeded", done.result);
-  assert.equal(done.progress, 1);
-  const learned = await eventually(async () => {
-    const { illuminations } = await json(await get("/api/v1/illuminations"));
-    return illuminations.find((i) => i.name === "test relearn" && i.in_use);
-  }, { what: "the relearned illumination in use" });
-  assert.equal(learned.histograms, 30);
-  const { jobs } = await json(await get("/api/v1/jobs"));
-  assert.equal(jobs[0].id, job.id);
+test("learn refuses bad input before starting a job", async () => {
+  const expect = async (response, status, code) => {
+    assert.equal(response.status, status);
+    assert.equal((await json(response)).error.code, code);
+  };
+  await expect(await post("/api/v1/learn", { name: "" }), 400, "invalid_request");
+  await expect(await post("/api/v1/learn", { name: "x".repeat(201) }), 400, "invalid_request");
+  await expect(await post("/api/v1/learn", { name: "ok", speed: 3 }), 400, "invalid_request");
+  const { illuminations } = await json(await get("/api/v1/illuminations"));
+  await expect(await post("/api/v1/learn", { name: illuminations[0].name }), 409, "duplicate_name");
+  assert.deepEqual((await json(await get("/api/v1/jobs"))).jobs, [], "no job was started");
 });
 
 test("a stored illumination is put in use by hand; an unknown one is 404", async () => {
+  // A second illumination: the baseline exported and imported under another name.
+  const baseline = (await json(await get("/api/v1/illuminations"))).illuminations.find((i) => i.learned_how === "labelled");
+  const document = JSON.parse(await (await get(`/api/v1/illuminations/${baseline.id}/export`)).text());
+  document.illuminations[0].name = "hand copy";
+  const imported = await fetch(daemon.base + "/api/v1/illuminations/import", { method: "POST", body: JSON.stringify(document) });
+  assert.equal(imported.status, 201);
   const { illuminations } = await json(await get("/api/v1/illuminations"));
-  const other = illuminations.find((i) => !i.in_use);
+  const other = illuminations.find((i) => i.name === "hand copy");
+  assert.equal(other.in_use, false);
   const response = await post(`/api/v1/illuminations/${other.id}/use`, {});
   assert.equal(response.status, 202);
   assert.deepEqual((await json(response)).illumination, { id: other.id, name: other.name });
@@ -131,8 +130,8 @@ test("a stored illumination is put in use by hand; an unknown one is 404", async
     return events.find((e) => e.message === `using illumination '${other.name}': chosen by hand over REST`);
   }, { what: "the hand switch in the event log" });
   assert.equal((await post("/api/v1/illuminations/999/use", {})).status, 404);
-  // Back to the one learned for the light of the moment, which the loop's own test keeps.
-  const original = illuminations.find((i) => i.in_use);
+  // Back to the baseline (the copy has the same statistics, so the adapter's test keeps either).
+  const original = baseline;
   assert.equal((await post(`/api/v1/illuminations/${original.id}/use`, {})).status, 202);
   await eventually(async () => (await json(await get("/api/v1/status"))).current_illumination?.id === original.id,
                    { what: "the original illumination back in use" });
@@ -141,7 +140,7 @@ test("a stored illumination is put in use by hand; an unknown one is 404", async
 test("export, import under a new name, delete; the one in use cannot be deleted", async () => {
   const { illuminations } = await json(await get("/api/v1/illuminations"));
   const inUse = illuminations.find((i) => i.in_use);
-  const other = illuminations.find((i) => !i.in_use);
+  const other = illuminations.find((i) => i.name === "hand copy");
   const exported = await (await get(`/api/v1/illuminations/${other.id}/export`)).text();
   const document = JSON.parse(exported);
   assert.equal(document.format, "autocolor-illuminations");

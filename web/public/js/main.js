@@ -13,9 +13,10 @@ const plot = new JsDistancePlot($("js-plot"));
 let lastEvent = 0;
 let inUseId = null;
 let lastLighting = null;  // {lux, cct_k} from the last status, for the lighting presets
+let followedJob = null;   // the id of the job whose progress is shown
 
-// What the browser test reads: frames shown and plot points so far.
-window.autocolor = { camera, plot };
+// What the browser test reads: frames shown, plot points and the planned path so far.
+window.autocolor = { camera, plot, fieldMap };
 
 function setConnection(state) {
   const badge = $("connection");
@@ -34,6 +35,8 @@ async function refreshStatus() {
     lastLighting = status.lighting ?? null;
     const light = status.lighting ? ` · light ${status.lighting.lux.toFixed(0)} lux, ${status.lighting.cct_k.toFixed(0)} K` : "";
     $("current-illumination").textContent = (current ? `in use: ${current.name} (id ${current.id})` : "no illumination in use") + light;
+    // A learning the daemon started itself (an empty store, a light it does not know) shows like one asked for.
+    if (status.job && status.job.id !== followedJob) followJob(status.job);
     const pose = status.pose_estimate;
     const degrees = (radians) => (radians * 180 / Math.PI).toFixed(0);
     $("pose-text").textContent = pose
@@ -85,7 +88,10 @@ async function refreshEvents() {
 }
 
 async function followJob(job) {
+  if (followedJob === job.id) return;
+  followedJob = job.id;
   $("job").hidden = false;
+  $("job").title = job.description;
   $("relearn").disabled = true;
   for (;;) {
     $("job-progress").value = job.progress;
@@ -96,13 +102,13 @@ async function followJob(job) {
   }
   $("job-text").textContent = `job ${job.id} ${job.state}: ${job.result}`;
   $("relearn").disabled = false;
+  followedJob = null;
   await refreshIlluminations();
 }
 
 $("relearn").addEventListener("click", async () => {
   try {
     const { job } = await post("/learn");
-    $("job").title = job.description;
     await followJob(job);
   } catch (error) {
     $("job").hidden = false;

@@ -1,0 +1,115 @@
+#include "server/daemon/learning_planner.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/planning/path_evaluation.hpp"
+#include "core/planning/pose_grid.hpp"
+#include "core/planning/sequence_search.hpp"
+
+namespace autocolor::daemon {
+
+using color::FieldColor;
+
+namespace {
+
+std::string text_of(const std::vector<std::uint8_t>& bytes) { return {bytes.begin(), bytes.end()}; }
+
+std::string read_whole_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw PlannerModelError("planner models: cannot read " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+planning::PoseGrid grid_of(const world::FieldStructure& field) {
+  return planning::PoseGrid::over_play_area(field.play_length_mm, field.play_width_mm);
+}
+
+}  // namespace
+
+std::optional<PlannerModels> load_planner_models(const db::Store& store, const std::string& scenario_key) {
+  const auto mem = store.planner_model(db::PlannerModelKind::MotionError, scenario_key);
+  const auto fm = store.planner_model(db::PlannerModelKind::Feasibility, scenario_key);
+  if (!mem || !fm) return std::nullopt;
+  const std::string where = store.file().string() + " (scenario '" + scenario_key + "')";
+  try {
+    return PlannerModels{planning::MotionErrorModel::read(text_of(mem->data)),
+                         planning::FeasibilityCounts::read(text_of(fm->data)), "store " + where};
+  } catch (const std::exception& error) {  // the readers' own errors, or OpenCV's on garbled text
+    throw PlannerModelError("planner models in " + where + ": " + error.what());
+  }
+}
+
+PlannerModels load_planner_model_files(const std::string& prefix) {
+  const std::string mem_path = prefix + ".mem.yml", fm_path = prefix + ".fm.yml";
+  const std::string mem = read_whole_file(mem_path), fm = read_whole_file(fm_path);
+  try {
+    return PlannerModels{planning::MotionErrorModel::read(mem), planning::FeasibilityCounts::read(fm),
+                         "files " + mem_path + ", " + fm_path};
+  } catch (const std::exception& error) {  // the readers' own errors, or OpenCV's on garbled text
+    throw PlannerModelError("planner models " + prefix + ".{mem,fm}.yml: " + error.what());
+  }
+}
+
+std::vector<learning::LearningStep> structure_plan(const world::FieldStructure& field) {
+  const auto in_front = [&field](const char* id, FieldColor color) {
+    const world::FieldObject* object = field.find(id);
+    if (!object) throw std::invalid_argument(std::string("structure plan: the field has no object '") + id + "'");
+    const Eigen::Vector2d towards_centre = -object->position.normalized();
+    const Eigen::Vector2d at = object->position + 1100 * towards_centre;
+    return learning::LearningStep{{at.x(), at.y(), std::atan2(-towards_centre.y(), -towards_centre.x())}, color};
+  };
+  return {in_front("goal-yellow", FieldColor::Yellow), in_front("beacon-pink-yellow", FieldColor::Pink),
+          in_front("beacon-pink-blue", FieldColor::Blue)};
+}
+
+struct LearningPlanner::Evaluator {
+  Evaluator(const world::FieldStructure& field, PlannerModels models)
+      : motion_error(std::move(models.motion_error)),
+        feasibility(planning::FeasibilityModel::build(field, grid_of(field), {}, std::move(models.feasibility))),
+        evaluator(feasibility, motion_error, {}) {}
+  planning::MotionErrorModel motion_error;
+  planning::FeasibilityModel feasibility;
+  planning::PathEvaluator evaluator;
+};
+
+LearningPlanner::LearningPlanner(const world::FieldStructure& field, std::optional<PlannerModels> models)
+    : field_(field) {
+  if (!models) return;
+  models_origin_ = models->origin;
+  try {
+    evaluator_ = std::make_unique<Evaluator>(field_, std::move(*models));
+  } catch (const planning::FeasibilityModelError& error) {
+    throw PlannerModelError("planner models from " + models_origin_ + " do not fit the field: " + error.what());
+  }
+}
+
+LearningPlanner::~LearningPlanner() = default;
+
+LearningPlan LearningPlanner::plan(const world::Pose2D& start) const {
+  LearningPlan plan;
+  if (evaluator_) {
+    const planning::SearchResult searched = planning::search_plan(evaluator_->evaluator, start);
+    if (searched.plan) {
+      for (const planning::PlanStep& step : searched.plan->steps) plan.steps.push_back({step.target, step.color});
+      plan.success_probability = searched.plan->success_probability;
+      char text[160];
+      std::snprintf(text, sizeof text, "global planner (success probability %.2f, %zu paths evaluated fully)",
+                    searched.plan->success_probability, searched.stats.paths_completed);
+      plan.method = text;
+      return plan;
+    }
+    plan.method = "structure-derived plan (the global planner found no path likely enough to succeed)";
+  } else {
+    plan.method = "structure-derived plan (no trained planner models: run `autocolor plan train --db`)";
+  }
+  plan.steps = structure_plan(field_);
+  return plan;
+}
+
+}  // namespace autocolor::daemon

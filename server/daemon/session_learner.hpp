@@ -1,0 +1,63 @@
+#pragma once
+// The daemon's learner (Algorithm 1 lines 26-27, Algorithm 2): a learning session planned by LearningPlanner,
+// run on the loop thread through the loop's own localizing robot, so the stream keeps showing every frame it
+// takes. Both POST /api/v1/learn and the adapter's new-illumination branch learn through it.
+
+#include <cstddef>
+#include <optional>
+#include <random>
+#include <string>
+
+#include "core/agent/illumination_adapter.hpp"
+#include "core/agent/localizing_robot.hpp"
+#include "core/learning/learning_session.hpp"
+#include "server/daemon/learning_planner.hpp"
+
+namespace autocolor::daemon {
+
+// What the loop does while a session runs; called on the loop thread.
+class LearningObserver {
+ public:
+  virtual ~LearningObserver() = default;
+  // The name the next learned illumination gets (`index`: the adapter's number for it).
+  virtual std::string name_for_new_illumination(std::size_t index) = 0;
+  virtual void on_plan(const LearningPlan& plan, const world::Pose2D& start, std::size_t total_steps) = 0;
+  // After each frame the session took (the localizing robot's last step; `known` segmented it, nullptr: nothing
+  // known yet). False stops the session.
+  virtual bool on_frame(const agent::CameraFrame& frame, const color::ColorMap* known) = 0;
+  virtual void on_step(const learning::StepOutcome& outcome, std::size_t total_steps) = 0;
+};
+
+// How a session went, for the job's result line and the event log.
+struct SessionSummary {
+  bool learned = false;  // a map and enough histograms came of it
+  std::string message;   // one line: what was learned, what failed and why
+  double robot_seconds = 0;
+};
+
+class SessionLearner final : public agent::IlluminationLearner {
+ public:
+  // Refers to everything given, which must outlive it.
+  // The adapter's calls within `min_interval_s` of robot time after the last session ended learn nothing.
+  SessionLearner(agent::LocalizingRobot& localizer, const LearningPlanner& planner,
+                 const learning::SessionOptions& options, double min_interval_s, std::mt19937_64& rng,
+                 LearningObserver& observer);
+
+  std::optional<agent::KnownIllumination> learn_new_illumination(double time_s, std::size_t index) override;
+  // A session from where the robot believes it stands; the result is named `name`.
+  std::optional<agent::KnownIllumination> learn(const std::string& name);
+
+  const SessionSummary& last_summary() const { return summary_; }
+
+ private:
+  agent::LocalizingRobot& localizer_;
+  const LearningPlanner& planner_;
+  learning::SessionOptions options_;
+  double min_interval_s_;
+  std::optional<double> last_ended_s_;
+  std::mt19937_64& rng_;
+  LearningObserver& observer_;
+  SessionSummary summary_;
+};
+
+}  // namespace autocolor::daemon
