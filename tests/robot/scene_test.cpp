@@ -56,6 +56,31 @@ TEST(Scene, FastRendererMatchesBruteForceRayCasting) {
   EXPECT_LE(differing, total / 10000);
 }
 
+TEST(Scene, ASolidPartlyBehindTheCameraIsDrawnWhereBruteForceDrawsIt) {
+  // Beside the yellow goal (x 2700..3000, y -400..400) and turning: the goal's box straddles the camera's plane, the
+  // case the renderer culls by clipping the box at that plane.
+  const scenario::Scenario scenario = default_scenario();
+  const Scene scene(scenario);
+  SceneRenderer renderer(scene, {});
+  const BoxSolid& goal = scene.boxes().front();
+  ASSERT_EQ(goal.id, kFirstObjectId + 4);  // goal-yellow, the fifth field object
+  SurfaceImage fast, brute;
+  int straddling_views_showing_it = 0;
+  for (int degrees = 0; degrees <= 90; degrees += 5) {
+    for (double tilt : {0.0, -0.3}) {
+      const world::CameraPose camera = world::camera_pose({2350, 200, degrees * 3.14159265 / 180}, {0, tilt});
+      int behind = 0;
+      for (const Eigen::Vector3f& corner : scene.bounding_corners(goal))
+        behind += (corner.cast<double>() - camera.position).dot(camera.field_from_camera.col(2)) < 0;
+      renderer.render(camera, fast);
+      renderer.render_brute_force(camera, brute);
+      EXPECT_LE(cv::countNonZero(fast.object_id != brute.object_id), 2) << degrees << " deg";
+      if (behind > 0 && behind < 8 && cv::countNonZero(brute.object_id == goal.id) > 100) ++straddling_views_showing_it;
+    }
+  }
+  EXPECT_GE(straddling_views_showing_it, 3);
+}
+
 TEST(Scene, ObjectsAppearWhereTheCameraModelProjectsThem) {
   const scenario::Scenario scenario = default_scenario();
   const Scene scene(scenario);
