@@ -8,3 +8,6 @@ foreach(name rest bad_input protocol browser kill_restart folder_source learning
     TIMEOUT 300
     ENVIRONMENT "AUTOCOLOR_BIN=$<TARGET_FILE:autocolor>;AUTOCOLOR_WEB=${PROJECT_SOURCE_DIR}/web")
 endforeach()
+
+# The daemon's own C++ pieces.
+autocolor_test(daemon_writer_test SOURCES illumination_writer_test.cpp DEPS autocolor::daemon)

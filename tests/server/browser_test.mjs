@@ -31,7 +31,8 @@ test("the dashboard shows learning, live images, plot points, the estimate, a li
   await page.goto(daemon.base + "/", { waitUntil: "load" });
   await page.waitForSelector('#connection[data-state="connected"]', { timeout: 20000 });
 
-  // The learn job the daemon started on the empty store, its planned path drawn, then its colors in use.
+  // The learn job the daemon started on the empty store (running, or already done when the page loads), its
+  // planned path drawn, then its colors in use.
   await page.waitForSelector("#job:not([hidden])", { timeout: 20000 });
   await page.waitForFunction(() => window.autocolor.fieldMap.path.length === 4, null, { timeout: 60000 });
   await page.waitForFunction(() => /succeeded/.test(document.getElementById("job-text").textContent), null, { timeout: 150000 });

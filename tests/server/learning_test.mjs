@@ -3,10 +3,11 @@
 // the result is stored as an autonomous illumination and used; POST /api/v1/learn runs another session as a job;
 // what was learned is there after a restart, and no new session starts then.
 import assert from "node:assert/strict";
+import { spawnSync } from "node:child_process";
 import path from "node:path";
 import { test } from "node:test";
 
-import { eventually, json, requireFromWeb, startDaemon, temporaryFolder } from "./daemon_process.mjs";
+import { bin, eventually, json, requireFromWeb, startDaemon, temporaryFolder, webDir } from "./daemon_process.mjs";
 
 const { FoxgloveClient } = requireFromWeb("@foxglove/ws-protocol");
 const WebSocket = requireFromWeb("ws");
@@ -105,6 +106,56 @@ test("an empty store: the robot learns its colors by itself, stores them, and ke
     assert.equal(illuminations.filter((i) => i.learned_how === "autonomous").length, 2);
     assert.deepEqual((await get(daemon, "/api/v1/jobs")).jobs, [], "colors known: no learning at the start");
     await eventually(async () => (await get(daemon, "/api/v1/status")).current_illumination !== null, { what: "a stored map in use" });
+  } finally {
+    await daemon.stop();
+  }
+});
+
+test("minor revisions of the map in use are stored, one per illumination, and are there after a restart", { timeout: 280000 }, async () => {
+  const db = path.join(temporaryFolder(), "store.sqlite");
+  let daemon = await startDaemon({ db, args: SPEED });
+  let revision;
+  try {
+    const [first] = (await get(daemon, "/api/v1/jobs")).jobs;
+    assert.equal((await finished(daemon, first.id)).state, "succeeded");
+    // A slow dimming the adapter follows with minor updates (Algorithm 1 lines 5-10).
+    const { lighting } = await get(daemon, "/api/v1/status");
+    const ramp = await fetch(daemon.base + "/api/v1/lighting", {
+      method: "POST", body: JSON.stringify({ lux: lighting.lux * 0.7, cct: lighting.cct_k, mode: "ramp", duration_s: 60 }),
+    });
+    assert.equal(ramp.status, 202);
+    revision = await eventually(async () => (await get(daemon, "/api/v1/illuminations")).illuminations.find((i) => i.learned_how === "minor_revision"),
+                                { timeoutMs: 120000, what: "a stored minor revision" });
+    const { events } = await get(daemon, "/api/v1/events?since=0");
+    assert.ok(events.some((e) => e.source === "illumination.minor_update"), "each minor update is an event");
+    const { illuminations } = await get(daemon, "/api/v1/illuminations");
+    const roots = illuminations.filter((i) => i.learned_how !== "minor_revision").length;
+    assert.ok(illuminations.length - roots <= roots, "at most one stored revision per illumination");
+  } finally {
+    await daemon.stop();
+  }
+  daemon = await startDaemon({ db, args: SPEED });
+  try {
+    const { illuminations } = await get(daemon, "/api/v1/illuminations");
+    assert.ok(illuminations.some((i) => i.learned_how === "minor_revision"), "a minor revision survives the restart");
+  } finally {
+    await daemon.stop();
+  }
+});
+
+test("planner models put in the store by `plan train --db` plan the daemon's sessions", { timeout: 280000 }, async () => {
+  const db = path.join(temporaryFolder(), "store.sqlite");
+  const scenario = path.join(webDir, "..", "robot", "scenarios", "default.json");
+  const trained = spawnSync(bin, ["plan", "train", "--scenario", scenario, "--moves", "40", "--seed", "3", "--db", db, "--json"],
+                            { encoding: "utf8" });
+  assert.equal(trained.status, 0, trained.stderr);
+  assert.equal(JSON.parse(trained.stdout).store.scenario_key, "default");
+  const daemon = await startDaemon({ db, args: SPEED });
+  try {
+    assert.match(daemon.output(), /planned by the global planner \(models from store .*scenario 'default'/);
+    const plan = await eventually(async () => (await get(daemon, "/api/v1/events?since=0")).events.find((e) => e.source === "learning.plan"),
+                                  { what: "the session's plan" });
+    assert.match(plan.message, /global planner/);
   } finally {
     await daemon.stop();
   }

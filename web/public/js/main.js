@@ -165,8 +165,9 @@ async function start() {
   setInterval(() => refreshEvents().catch(() => {}), 1000);
   setInterval(() => refreshIlluminations().catch(() => {}), 5000);
   refreshEvents();
+  // The newest job: its progress while it runs, else how it ended (e.g. the robot's own first learning).
   const jobs = (await get("/jobs")).jobs;
-  if (jobs.length && jobs[0].state === "running") followJob(jobs[0]);
+  if (jobs.length) followJob(jobs[0]);
 }
 
 start();
