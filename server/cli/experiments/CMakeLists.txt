@@ -7,7 +7,7 @@ autocolor_library(adaptation_experiments
   SOURCES adaptation_setup.cpp table2_experiment.cpp find_object.cpp table3_experiment.cpp
     unknown_experiment.cpp
   PUBLIC autocolor::experiments autocolor::agent autocolor::sim autocolor::scenario autocolor::color autocolor::illumination
-    autocolor::learning)
+    autocolor::learning autocolor::planning autocolor::planner_training)
 # Table I: planned color learning (core/learning, core/planning) against the heuristic and random plans.
 autocolor_library(table1_experiments
   SOURCES table1_experiment.cpp

@@ -46,6 +46,7 @@ void run_unknown(const UnknownArguments& arguments) {
                          {"learned", r.learned},
                          {"learn_s", r.learn_s},
                          {"learn_message", r.learn_message},
+                         {"plan_method", r.plan_method},
                          {"segmentation", {{"learned_map", r.accuracy_learned},
                                            {"known_light_map", r.accuracy_known_map},
                                            {"labelled_baseline", r.accuracy_baseline}}},
@@ -64,6 +65,8 @@ void run_unknown(const UnknownArguments& arguments) {
               static_cast<unsigned long long>(options.seed));
   std::printf("  detected %s after %.2f s; learned %s in %.0f s robot time\n", r.detected ? "yes" : "NO", r.detect_s,
               r.learned ? "yes" : "NO", r.learn_s);
+  std::printf("  plan: %s%s%s\n", r.plan_method.c_str(), r.learn_message.empty() ? "" : "; not learned: ",
+              r.learn_message.c_str());
   std::printf("  segmentation under it: learned map %.3f, known light's map %.3f, labelled baseline %.3f\n",
               r.accuracy_learned, r.accuracy_known_map, r.accuracy_baseline);
   std::printf("  recognised the known light again: %s; the new one again: %s; %d learning(s), %zu illuminations\n",
@@ -79,6 +82,8 @@ void add_unknown_experiment(CLI::App& experiment) {
       "unknown", "A light never met: time to detect it, to learn it, accuracy after, recognised again");
   command->add_option("--scenario", arguments->scenario, "Scenario file (default robot/scenarios/default.json)");
   command->add_option("--seed", arguments->options.seed, "Seed of the whole run")->capture_default_str();
+  command->add_flag("--structure-plan", [arguments](std::int64_t) { arguments->options.global_planner = false; },
+                    "Learn along a structure-derived plan instead of Algorithm 2's (no planner training)");
   command->add_flag("--json", arguments->json_output, "Print JSON");
   command->callback([arguments] { run_unknown(*arguments); });
 }

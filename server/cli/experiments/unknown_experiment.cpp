@@ -6,6 +6,9 @@
 
 #include "core/agent/localizing_robot.hpp"
 #include "core/learning/localizing_tracker.hpp"
+#include "core/planning/path_evaluation.hpp"
+#include "core/planning/sequence_search.hpp"
+#include "robot/training/training_phase.hpp"
 #include "server/cli/experiments/adaptation_setup.hpp"
 
 namespace autocolor::experiments {
@@ -17,16 +20,16 @@ std::string UnknownLightOptions::validation_error() const {
         end_s > unknown_returns_at_s))
     return "the light's times must increase: change_at_s < known_returns_at_s < unknown_returns_at_s < end_s";
   if (evaluation_frames < 1) return "evaluation_frames must be >= 1";
+  if (global_planner && planner_training_moves < 1) return "planner_training_moves must be >= 1";
   if (const std::string error = session.validation_error(); !error.empty()) return "session: " + error;
   return adapter.validation_error();
 }
 
 namespace {
 
-// The learning plan: each moving color from 1.1 m in front of an object that shows it, towards the field's
+// The fallback plan: each moving color from 1.1 m in front of an object that shows it, towards the field's
 // centre; yellow first (from its goal), then pink from the beacon whose other band is yellow (anchored by it),
-// then blue. A structure-derived plan (as the heuristic sequences of the paper's [7]): the planner of
-// Algorithm 2 needs the trained motion error and feasibility models, which this experiment does not train.
+// then blue (as the heuristic sequences of the paper's [7]).
 std::vector<learning::LearningStep> structure_plan(const world::FieldStructure& field) {
   const auto in_front = [](const world::FieldObject* object, FieldColor color) {
     if (!object) throw std::invalid_argument("unknown-light experiment: the scenario lacks a default-field object");
@@ -39,18 +42,44 @@ std::vector<learning::LearningStep> structure_plan(const world::FieldStructure& 
           in_front(field.find("beacon-pink-blue"), FieldColor::Blue)};
 }
 
-// Algorithm 1 lines 26–27 through the learning session on the same robot.
+// Algorithm 2 lines 1-5 on the scenario's field: the training phase, then the motion error and feasibility
+// models the search evaluates paths with.
+struct GlobalPlanner {
+  GlobalPlanner(const scenario::Scenario& scenario, std::size_t moves, std::mt19937_64& rng)
+      : grid(planning::PoseGrid::over_play_area(scenario.field.play_length_mm, scenario.field.play_width_mm)),
+        phase(train(scenario, grid, moves, rng)),
+        motion_error(planning::MotionErrorModel::train(phase.moves)),
+        feasibility(planning::FeasibilityModel::build(scenario.field, grid, {}, phase.counts)),
+        evaluator(feasibility, motion_error, {}) {}
+
+  static planner_training::TrainingPhaseResult train(const scenario::Scenario& scenario, const planning::PoseGrid& grid,
+                                                     std::size_t moves, std::mt19937_64& rng) {
+    planner_training::TrainingPhaseOptions options;
+    options.moves = moves;
+    return planner_training::run_training_phase(scenario, grid, options, rng);
+  }
+
+  planning::PoseGrid grid;
+  planner_training::TrainingPhaseResult phase;
+  planning::MotionErrorModel motion_error;
+  planning::FeasibilityModel feasibility;
+  planning::PathEvaluator evaluator;
+};
+
+// Algorithm 1 lines 26–27 through the learning session on the same robot, planned from where it believes it
+// stands by Algorithm 2 (or, without a planner or when the search finds no path, by the structure).
 class SessionLearner final : public agent::IlluminationLearner {
  public:
   SessionLearner(agent::LocalizingRobot& localizer, const world::FieldStructure& field,
-                 const learning::SessionOptions& options, std::mt19937_64& rng)
-      : localizer_(localizer), field_(field), options_(options), rng_(rng), plan_(structure_plan(field)) {}
+                 const learning::SessionOptions& options, const GlobalPlanner* planner, std::mt19937_64& rng)
+      : localizer_(localizer), field_(field), options_(options), planner_(planner), rng_(rng) {}
 
   std::optional<agent::KnownIllumination> learn_new_illumination(double time_s, std::size_t index) override {
     ++calls;
+    const std::vector<learning::LearningStep> plan = plan_from(localizer_.believed_pose());
     learning::LocalizingTracker tracker(localizer_, rng_);
     const learning::SessionResult result = learning::run_learning_session(
-        localizer_.robot(), field_, localizer_.believed_pose(), plan_, tracker, options_, rng_);
+        localizer_.robot(), field_, localizer_.believed_pose(), plan, tracker, options_, rng_);
     learn_s = localizer_.robot().now() - time_s;
     if (!result.colors.map() || result.illumination_histograms.size() < illumination::IlluminationModel::kMinHistograms) {
       message = "the session learned no map or too few histograms";
@@ -64,14 +93,30 @@ class SessionLearner final : public agent::IlluminationLearner {
 
   int calls = 0;
   double learn_s = 0;
-  std::string message;
+  std::string message, plan_method;
 
  private:
+  std::vector<learning::LearningStep> plan_from(const world::Pose2D& start) {
+    if (!planner_) {
+      plan_method = "structure-derived plan (no planner)";
+      return structure_plan(field_);
+    }
+    const planning::SearchResult searched = planning::search_plan(planner_->evaluator, start);
+    if (!searched.plan) {
+      plan_method = "structure-derived plan (the global planner found no path)";
+      return structure_plan(field_);
+    }
+    plan_method = "global planner (p = " + std::to_string(searched.plan->success_probability) + ")";
+    std::vector<learning::LearningStep> steps;
+    for (const planning::PlanStep& step : searched.plan->steps) steps.push_back({step.target, step.color});
+    return steps;
+  }
+
   agent::LocalizingRobot& localizer_;
   const world::FieldStructure& field_;
   learning::SessionOptions options_;
+  const GlobalPlanner* planner_;
   std::mt19937_64& rng_;
-  std::vector<learning::LearningStep> plan_;
 };
 
 double mean_accuracy(const color::ColorMap& map, const std::vector<color::LabelledFrame>& frames) {
@@ -102,7 +147,11 @@ UnknownLightResult run_unknown_light_experiment(const scenario::Scenario& base, 
   std::mt19937_64 rng(master());
   agent::LocalizingRobot localizer(robot, base.field);
   localizer.start_at(scenario.start_poses.front(), rng);
-  SessionLearner learner(localizer, base.field, options.session, rng);
+  std::mt19937_64 planner_rng(master());
+  const std::optional<GlobalPlanner> planner =
+      options.global_planner ? std::optional<GlobalPlanner>(std::in_place, base, options.planner_training_moves, planner_rng)
+                             : std::nullopt;
+  SessionLearner learner(localizer, base.field, options.session, planner ? &*planner : nullptr, rng);
   agent::IlluminationAdapter adapter({std::move(known)}, 0, options.adapter, &learner);
 
   UnknownLightResult result;
@@ -129,6 +178,7 @@ UnknownLightResult run_unknown_light_experiment(const scenario::Scenario& base, 
   result.learnings = learner.calls;
   result.learn_s = learner.learn_s;
   result.learn_message = learner.message;
+  result.plan_method = learner.plan_method;
   result.illuminations = adapter.known().size();
 
   const std::vector<color::LabelledFrame> frames =

@@ -1,7 +1,7 @@
 #pragma once
 // A light never met (the paper describes it, §V-A2, but reports no numbers): the robot knows one
 // illumination; the light changes to one it has no model for. Measured: the robot time to detect it, the
-// robot time to learn its colors with the learning session, the new map's segmentation accuracy, and that the
+// robot time to learn its colors with the learning session (planned by Algorithm 2), the new map's segmentation accuracy, and that the
 // robot recognises both lights again (switching, not relearning) when each returns.
 
 #include <cstdint>
@@ -26,6 +26,10 @@ struct UnknownLightOptions {
   agent::HeadScan scan{1.2, 3.0, -0.1};
   agent::IlluminationAdapterOptions adapter;
   learning::SessionOptions session;
+  // Algorithm 2 plans the learning (its training phase runs first, on the same field); false: a plan derived
+  // from the structure (each moving color from in front of an object that shows it).
+  bool global_planner = true;
+  std::size_t planner_training_moves = 2000;
 
   std::string validation_error() const;
 };
@@ -36,6 +40,7 @@ struct UnknownLightResult {
   bool learned = false;
   double learn_s = 0;           // robot time the learning session took
   std::string learn_message;    // why learning failed, when it did
+  std::string plan_method;      // "global planner (p = …)" or "structure-derived plan" (and why)
   double accuracy_learned = 0;  // the learned map on frames under the new light
   double accuracy_known_map = 0;  // the known light's map on the same frames (what the robot had)
   double accuracy_baseline = 0;   // a labelled baseline map of the new light on the same frames
