@@ -7,6 +7,7 @@ autocolor_library(learning
     pose_tracker.cpp
     learning_session.cpp
     localizing_tracker.cpp
+    known_color_tracker.cpp
     internal/ray_cast.cpp
     internal/known_colors.cpp
     internal/anchor.cpp

@@ -70,11 +70,19 @@ class Session {
 
   // Samples `color` in one frame into `samples`, keeping the outcome's counts. `exact_pose`: the robot has not
   // moved from the known start pose, so the pose is certain whatever the tracker's spread.
+  // At a planned pose the same frame also gives white (the lines and poles seen from there) to the white pool.
   void sample_frame(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples,
                     const std::optional<world::Pose2D>& exact_pose = std::nullopt) {
     const agent::CameraFrame seen = frame();
     const BelievedView view{exact_pose.value_or(tracker_.pose()), seen.head,
                             exact_pose ? PoseUncertainty{} : tracker_.uncertainty(), options_.head_geometry};
+    if (!outcome.scanned && result_.colors.knows(FieldColor::White)) {
+      const ExtractionResult white = extract_color_samples(field_, intrinsics_, view, seen.image, FieldColor::White,
+                                                           result_.colors.map(), options_.extraction);
+      // Only from a well-registered view: a white region misplaced by pose error would teach white the carpet.
+      if (white.ok() && std::max(white.margin_x_px, white.margin_y_px) <= options_.max_pooled_white_margin_px)
+        white_pool_.insert(white_pool_.end(), white.samples.begin(), white.samples.end());
+    }
     const ExtractionResult extraction =
         extract_color_samples(field_, intrinsics_, view, seen.image, color, result_.colors.map(), options_.extraction);
     ++outcome.frames_looked;
@@ -119,7 +127,15 @@ class Session {
         for (int i = 0; i < options_.frames_per_scan_pan; ++i) sample_frame(color, outcome, samples, start_);
       }
     outcome.believed_pose = start_;
+    if (color == FieldColor::White) white_pool_ = samples;
     finish(outcome, samples);
+  }
+
+  // White seen from one pose covers too few of its looks (near and far lines, poles): every planned pose adds
+  // its white to the pool and white is refitted on all of it.
+  void refit_white(std::size_t pooled_before) {
+    if (white_pool_.size() > pooled_before && result_.colors.knows(FieldColor::White))
+      result_.colors.learn(FieldColor::White, white_pool_, rng_);
   }
 
   void move_and_learn(const LearningStep& step) {
@@ -139,6 +155,7 @@ class Session {
     outcome.believed_pose = tracker_.pose();
     outcome.uncertainty = tracker_.uncertainty();
     std::vector<cv::Vec3b> samples;
+    const std::size_t pooled_before = white_pool_.size();
     const std::optional<Gaze> gaze = choose_gaze(field_, intrinsics_, options_.head_geometry, tracker_.pose(),
                                                  tracker_.uncertainty(), step.color, result_.colors, options_.gaze);
     if (!gaze) {
@@ -148,6 +165,7 @@ class Session {
       settle_head(gaze->head);
       for (int i = 0; i < options_.frames_per_look; ++i) sample_frame(step.color, outcome, samples);
     }
+    refit_white(pooled_before);
     finish(outcome, samples);
   }
 
@@ -160,6 +178,7 @@ class Session {
   const StepCallback& on_step_;
   SessionResult result_;
   world::Pose2D start_;
+  std::vector<cv::Vec3b> white_pool_;
 };
 
 }  // namespace

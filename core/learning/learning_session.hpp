@@ -53,6 +53,9 @@ struct SessionOptions {
   int max_settle_frames = 30;           // the head reaches its target within this many frames, or looks anyway
   double settled_head_rad = 0.02;
   double max_walk_s = 90;               // a walk not done by then is stopped where it is
+  // Each planned pose's frames also add white (lines, poles) to the scanned white samples, and white is refitted
+  // on them all, when the extraction needed at most this margin (the pose was known well there).
+  int max_pooled_white_margin_px = 4;
   world::HeadAngles walking_head{0.0, -0.1};
   double illumination_frame_share = 0.15;  // chance each frame joins the illumination's histograms
   std::size_t max_illumination_histograms = 50;

@@ -39,6 +39,7 @@ std::string ExtractionOptions::validation_error() const {
   if (!(max_occluded_share >= 0 && max_occluded_share <= 1)) return "max_occluded_share must be in [0, 1]";
   if (!(max_chroma_sd > 0 && outlier_sds > 0)) return "max_chroma_sd and outlier_sds must be > 0";
   if (!(max_outlier_share >= 0 && max_outlier_share < 1)) return "max_outlier_share must be in [0, 1)";
+  if (!(min_unknown_share >= 0 && min_unknown_share <= 1)) return "min_unknown_share must be in [0, 1]";
   return {};
 }
 
@@ -252,7 +253,19 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
       if (context.known[c] && c != color::label_of(context.color)) allowed_label(0, *context.known[c]) = 0;
     cv::Mat1b allowed;
     cv::LUT(context.classified, allowed_label, allowed);
+    const int before = cv::countNonZero(region);
     cv::bitwise_and(region, allowed, region);
+    // A region the map finds mostly in other known colors was put on them by a wrong pose or registration.
+    if (before > 0 && cv::countNonZero(region) < options.min_unknown_share * before) {
+      result.rejection = Rejection::TooSpread;
+      std::ostringstream message;
+      message << name << (result.anchored ? " (anchored)" : result.view_registered ? " (registered)" : "") << ": "
+              << before - cv::countNonZero(region) << " of " << before
+              << " pixels are other known colors: the region is misplaced";
+      result.message = message.str();
+      result.mask = region;
+      return result;
+    }
   }
   result.mask = region;
 

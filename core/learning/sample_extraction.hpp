@@ -57,6 +57,9 @@ struct ExtractionOptions {
   double max_chroma_sd = 24;       // robust (MAD) standard deviation of Cb or Cr, levels: TooSpread above
   double outlier_sds = 4;          // samples this many robust sds from the median are dropped as outliers
   double max_outlier_share = 0.25;  // more outliers than this share: TooSpread
+  // Of the region after the margin, at least this share must not be other known colors, else TooSpread: the
+  // pose or the registration put it on known surfaces.
+  double min_unknown_share = 0.5;
 
   // Empty when valid, else what is wrong.
   std::string validation_error() const;

@@ -31,6 +31,11 @@ bool ParticleFilterOptions::is_valid(std::string* error) const {
   if (!(max_reset_share >= 0 && max_reset_share <= 1)) return fail("max_reset_share must lie in [0, 1]");
   if (!(reset_below_ratio > 0 && reset_below_ratio <= 1)) return fail("reset_below_ratio must lie in (0, 1]");
   if (!(half_length_mm > 0 && half_width_mm > 0)) return fail("field half sizes must be positive");
+  if (!(lines.distance_floor_mm > 0 && lines.distance_relative >= 0 && lines.distance_per_mm2 >= 0))
+    return fail("line distance noise must be positive");
+  if (!(lines.outlier_share > 0 && lines.outlier_share < 1)) return fail("line outlier_share must lie in (0, 1)");
+  if (!(lines.effective_points > 0) || lines.max_points < 1 || !(lines.max_range_mm > 0))
+    return fail("line effective_points, max_points and max_range_mm must be positive");
   return true;
 }
 
@@ -43,6 +48,8 @@ ParticleFilter::ParticleFilter(const ParticleFilterOptions& options) : options_(
   cos_.assign(n, 1.0);
   weight_.assign(n, 1.0 / static_cast<double>(n));
   prepared_.reserve(kMaxObservations);
+  prepared_lines_.reserve(options_.lines.max_points);
+  log_likelihood_.assign(n, 0.0);
 }
 
 void ParticleFilter::set_particle(std::size_t i, const world::Pose2D& pose) {
@@ -136,12 +143,11 @@ void ParticleFilter::update(std::span<const LandmarkObservation> observations, s
     prepared_.push_back({o.landmark_mm.x(), o.landmark_mm.y(), o.range_mm, std::cos(o.bearing_rad),
                          std::sin(o.bearing_rad), 1.0 / (range_sd * range_sd)});
   }
-  double weighted_likelihood = 0, total = 0;
+  double weighted_likelihood = 0;
   for (std::size_t i = 0; i < size(); ++i) {
     const double l = likelihood(i);
     weighted_likelihood += weight_[i] * l;  // prior weights sum to one
     weight_[i] *= l;
-    total += weight_[i];
   }
   // Per-observation average likelihood, so that frames seeing more landmarks compare with those seeing fewer.
   const double average = std::pow(weighted_likelihood, 1.0 / static_cast<double>(observations.size()));
@@ -151,6 +157,15 @@ void ParticleFilter::update(std::span<const LandmarkObservation> observations, s
   const double reset_share =
       std::clamp(1.0 - fast_average_ / (options_.reset_below_ratio * slow_average_), 0.0, options_.max_reset_share);
 
+  const double effective_share = normalise_weights();
+  const auto resets = static_cast<std::size_t>(reset_share * static_cast<double>(size()));
+  if (effective_share < options_.resample_below_effective_share || resets > 0)
+    resample(observations, reset_share, rng);
+}
+
+double ParticleFilter::normalise_weights() {
+  double total = 0;
+  for (double w : weight_) total += w;
   double squared_sum = 0;
   if (total > 0) {
     for (double& w : weight_) {
@@ -161,10 +176,42 @@ void ParticleFilter::update(std::span<const LandmarkObservation> observations, s
     std::fill(weight_.begin(), weight_.end(), 1.0 / static_cast<double>(size()));
     squared_sum = 1.0 / static_cast<double>(size());
   }
-  const double effective_share = 1.0 / (squared_sum * static_cast<double>(size()));
-  const auto resets = static_cast<std::size_t>(reset_share * static_cast<double>(size()));
-  if (effective_share < options_.resample_below_effective_share || resets > 0)
-    resample(observations, reset_share, rng);
+  return 1.0 / (squared_sum * static_cast<double>(size()));
+}
+
+void ParticleFilter::update_lines(std::span<const Eigen::Vector2d> points_mm, const LineMap& lines,
+                                  std::mt19937_64& rng) {
+  last_reset_share_ = 0;
+  if (lines.empty()) return;
+  const LineSensorNoise& noise = options_.lines;
+  prepared_lines_.clear();
+  std::size_t in_range = 0;
+  for (const Eigen::Vector2d& point : points_mm) in_range += point.norm() <= noise.max_range_mm;
+  if (in_range == 0) return;
+  // Every k-th point in range, so that at most max_points remain spread over the frame.
+  const std::size_t stride = (in_range + noise.max_points - 1) / noise.max_points;
+  std::size_t seen = 0;
+  for (const Eigen::Vector2d& point : points_mm) {
+    const double range = point.norm();
+    if (range > noise.max_range_mm || seen++ % stride != 0) continue;
+    const double sd = noise.distance_floor_mm + noise.distance_relative * range + noise.distance_per_mm2 * range * range;
+    prepared_lines_.push_back({point.x(), point.y(), 1.0 / (sd * sd)});
+  }
+  const double scale = std::min(1.0, noise.effective_points / static_cast<double>(prepared_lines_.size()));
+  const double log_outlier = std::log(noise.outlier_share);
+  double best = -INFINITY;
+  for (std::size_t i = 0; i < size(); ++i) {
+    const double c = cos_[i], s = sin_[i];
+    double sum = 0;
+    for (const PreparedLinePoint& p : prepared_lines_) {
+      const double d = lines.distance_mm(x_[i] + c * p.x - s * p.y, y_[i] + s * p.x + c * p.y);
+      sum += std::log((1.0 - noise.outlier_share) * std::exp(-0.5 * d * d * p.inv_var) + noise.outlier_share) - log_outlier;
+    }
+    log_likelihood_[i] = scale * sum;
+    best = std::max(best, log_likelihood_[i]);
+  }
+  for (std::size_t i = 0; i < size(); ++i) weight_[i] *= std::exp(log_likelihood_[i] - best);
+  if (normalise_weights() < options_.resample_below_effective_share) resample({}, 0, rng);
 }
 
 void ParticleFilter::resample(std::span<const LandmarkObservation> observations, double reset_share,

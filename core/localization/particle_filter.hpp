@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "core/localization/line_map.hpp"
 #include "core/world/pose.hpp"
 
 namespace autocolor::localization {
@@ -43,10 +44,25 @@ struct SensorNoise {
   double outlier_share = 0.05;
 };
 
+// The line-point model: a point seen on a line lies on some line, off by a distance whose sd grows with its
+// range (the camera's pitch jitter moves a ground point by range² / camera height · pitch error); a share of
+// points lie on none (a pole's foot, clutter). Neighbouring points of one line err together, so a frame's points
+// count as at most `effective_points` independent ones.
+struct LineSensorNoise {
+  double distance_floor_mm = 30;
+  double distance_relative = 0.05;     // mm per mm of range
+  double distance_per_mm2 = 0.00008;   // mm per mm² of range
+  double outlier_share = 0.1;
+  double effective_points = 5;
+  std::size_t max_points = 32;         // more are thinned evenly
+  double max_range_mm = 2500;          // farther points say too little
+};
+
 struct ParticleFilterOptions {
   std::size_t particle_count = 500;
   MotionNoise motion;
   SensorNoise sensor;
+  LineSensorNoise lines;
   double slow_rate = 0.01;  // Augmented MCL α_slow: long-term average likelihood
   double fast_rate = 0.1;   // α_fast: short-term
   // Particles are re-drawn only once the short-term average falls below this share of the long-term one, in
@@ -84,6 +100,10 @@ class ParticleFilter {
   // Weighs particles by the observations, resamples when needed, re-draws a share from the observations when
   // the filter looks lost. Does nothing without observations.
   void update(std::span<const LandmarkObservation> observations, std::mt19937_64& rng);
+  // Weighs particles by points seen on the painted lines (`points_mm`: on the carpet, in the robot frame) and
+  // resamples when needed; never re-draws particles from them (lines alone are too ambiguous). Does nothing
+  // without points or lines.
+  void update_lines(std::span<const Eigen::Vector2d> points_mm, const LineMap& lines, std::mt19937_64& rng);
 
   PoseEstimate estimate() const;
 
@@ -97,6 +117,8 @@ class ParticleFilter {
  private:
   double likelihood(std::size_t particle) const;  // of the prepared observations
   void resample(std::span<const LandmarkObservation> observations, double reset_share, std::mt19937_64& rng);
+  // Normalises the weights; returns the effective sample share (1 / (N · Σ w²)). Uniform when all are zero.
+  double normalise_weights();
   world::Pose2D draw_from_observations(std::span<const LandmarkObservation> observations, std::mt19937_64& rng);
   world::Pose2D draw_uniform(std::mt19937_64& rng);
   bool inside(double x, double y) const;
@@ -110,6 +132,11 @@ class ParticleFilter {
     double x, y, range, cos_bearing, sin_bearing, inv_range_var;
   };
   std::vector<PreparedObservation> prepared_;
+  struct PreparedLinePoint {
+    double x, y, inv_var;
+  };
+  std::vector<PreparedLinePoint> prepared_lines_;
+  std::vector<double> log_likelihood_;  // per particle, scratch of update_lines
   double slow_average_ = 0, fast_average_ = 0;
   double last_reset_share_ = 0;
 };

@@ -15,6 +15,7 @@ std::string ViewOptions::validation_error() const {
   if (!(min_range_mm >= 0 && min_range_mm < max_range_mm)) return "range: need 0 <= min_range_mm < max_range_mm";
   if (!(min_inside_share > 0 && min_inside_share <= 1)) return "min_inside_share must lie in (0, 1]";
   if (!(min_area_px >= 0)) return "min_area_px must not be negative";
+  if (!(erosion_px >= 0 && min_eroded_area_px >= 0)) return "erosion_px and min_eroded_area_px must not be negative";
   return {};
 }
 
@@ -63,9 +64,8 @@ std::vector<Eigen::Vector3d> band_outline(const FieldObject& object, const world
   return points;
 }
 
-bool occluded_by_another(const world::FieldStructure& field, int object, const world::ColorBand& band,
-                         const Eigen::Vector2d& camera_xy) {
-  const Eigen::Vector2d target = field.objects[object].position;
+bool sight_line_blocked(const world::FieldStructure& field, int object, const world::ColorBand& band,
+                        const Eigen::Vector2d& camera_xy, const Eigen::Vector2d& target) {
   const Eigen::Vector2d along = target - camera_xy;
   const double length_squared = along.squaredNorm();
   if (length_squared < 1e-9) return false;
@@ -77,6 +77,20 @@ bool occluded_by_another(const world::FieldStructure& field, int object, const w
     if (t <= 0 || t >= 1) continue;
     if ((camera_xy + t * along - occluder.position).norm() < footprint_radius(occluder)) return true;
   }
+  return false;
+}
+
+// Whether another object stands on a sight line to the object's centre or to either side of it (at half its
+// footprint radius): the learner rejects a band hidden by more than a third.
+bool occluded_by_another(const world::FieldStructure& field, int object, const world::ColorBand& band,
+                         const Eigen::Vector2d& camera_xy) {
+  const FieldObject& target = field.objects[object];
+  const Eigen::Vector2d towards = target.position - camera_xy;
+  if (towards.squaredNorm() < 1e-9) return false;
+  const Eigen::Vector2d across = Eigen::Vector2d(-towards.y(), towards.x()).normalized() * 0.5 * footprint_radius(target);
+  for (const Eigen::Vector2d& point : {target.position, Eigen::Vector2d(target.position + across),
+                                       Eigen::Vector2d(target.position - across)})
+    if (sight_line_blocked(field, object, band, camera_xy, point)) return true;
   return false;
 }
 
@@ -133,10 +147,13 @@ BandView view_band(const world::FieldStructure& field, int object, int band, con
   const double inside_height =
       std::max(0.0, std::min(v_max, double(options.intrinsics.height)) - std::max(v_min, 0.0));
   view.area_px = inside_width * inside_height;
+  view.eroded_area_px = std::max(0.0, inside_width - 2 * options.erosion_px) *
+                        std::max(0.0, inside_height - 2 * options.erosion_px);
   view.inside_share = box_area > 0 ? view.area_px / box_area : 0;
   view.occluded = occluded_by_another(field, object, colored, camera_xy);
   view.usable = view.range_mm >= options.min_range_mm && view.range_mm <= options.max_range_mm &&
                 view.inside_share >= options.min_inside_share && view.area_px >= options.min_area_px &&
+                view.eroded_area_px >= options.min_eroded_area_px &&
                 !view.occluded;
   return view;
 }

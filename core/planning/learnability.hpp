@@ -32,6 +32,9 @@ struct ViewOptions {
   double min_range_mm = 250, max_range_mm = 4000;  // nearer: the gait's jitter smears it; farther: too few pixels
   double min_inside_share = 0.85;  // of the band's projected box inside the image ("fully or mostly within")
   double min_area_px = 60;         // of the band's projected box inside the image
+  // What the learner keeps of a band beside a known one: its box eroded by the anchored margin on every side
+  // must still hold this many pixels (learning::ExtractionOptions: a 2 px margin, 30 pixels a frame).
+  double erosion_px = 2, min_eroded_area_px = 40;
 
   // Empty when valid, else what is wrong.
   std::string validation_error() const;
@@ -43,6 +46,7 @@ struct BandView {
   world::HeadAngles head;      // the head angles it was seen with
   double range_mm = 0;         // from the camera to the object's axis, on the carpet plane
   double area_px = 0;          // projected box inside the image
+  double eroded_area_px = 0;   // of that box eroded by the options' erosion_px
   double inside_share = 0;     // of the projected box inside the image
   Eigen::Vector2d box_min_px = Eigen::Vector2d::Zero(), box_max_px = Eigen::Vector2d::Zero();  // projected box
   bool occluded = false;       // another object stands between the camera and it

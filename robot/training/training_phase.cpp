@@ -33,6 +33,42 @@ std::vector<localization::LandmarkObservation> observe(const world::FieldStructu
   return seen;
 }
 
+// Points along the painted lines, `spacing_mm` apart.
+std::vector<Eigen::Vector2d> line_samples(const world::FieldStructure& field, double spacing_mm) {
+  std::vector<Eigen::Vector2d> points;
+  for (const world::LineSegment& segment : field.line_segments) {
+    const double length = (segment.to - segment.from).norm();
+    const int count = std::max(1, static_cast<int>(length / spacing_mm));
+    for (int i = 0; i <= count; ++i) points.push_back(segment.from + (segment.to - segment.from) * (double(i) / count));
+  }
+  for (const world::LineCircle& circle : field.line_circles) {
+    const int count = std::max(8, static_cast<int>(2 * std::numbers::pi * circle.radius_mm / spacing_mm));
+    for (int i = 0; i < count; ++i) {
+      const double angle = 2 * std::numbers::pi * i / count;
+      points.push_back(circle.centre + circle.radius_mm * Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+    }
+  }
+  return points;
+}
+
+// The line points seen from the true pose, in the robot frame, with noise.
+void observe_lines(const std::vector<Eigen::Vector2d>& samples, const world::Pose2D& truth,
+                   const TrainingPhaseOptions& options, std::mt19937_64& rng, std::vector<Eigen::Vector2d>& seen) {
+  seen.clear();
+  std::normal_distribution<double> unit(0, 1);
+  const double half_fov = 0.5 * options.view.intrinsics.horizontal_fov_rad;
+  const double pitch_error = options.line_pitch_sd_rad * unit(rng);
+  for (const Eigen::Vector2d& point : samples) {
+    const world::RangeBearing rb = world::range_bearing(truth, point);
+    if (std::abs(rb.bearing) > half_fov || rb.range < options.min_line_range_mm || rb.range > options.max_line_range_mm)
+      continue;
+    const double range = rb.range * (1 + rb.range / options.camera_height_mm * pitch_error) +
+                         options.line_point_sd_mm * unit(rng);
+    const double bearing = rb.bearing + options.line_point_sd_mm / rb.range * unit(rng);
+    seen.emplace_back(range * std::cos(bearing), range * std::sin(bearing));
+  }
+}
+
 bool subset_of(ColorSet part, ColorSet whole) { return (part.bits() & ~whole.bits()) == 0; }
 
 double box_overlap(const planning::BandView& a, const planning::BandView& b) {
@@ -73,12 +109,16 @@ TrainingPhaseResult run_training_phase(const scenario::Scenario& scenario, const
   std::bernoulli_distribution known_bit(0.5);
   std::vector<localization::LandmarkObservation> all_seen, subset_seen;
   std::vector<ColorSet> colors_of_each;
+  const localization::LineMap line_map(field);
+  const std::vector<Eigen::Vector2d> line_points = line_samples(field, options.line_point_spacing_mm);
+  std::vector<Eigen::Vector2d> lines_seen;
 
   for (std::size_t move = 0; move < options.moves; ++move) {
     ColorSet known;
     for (FieldColor color : planning::kLocalizationColors)
       if (known_bit(rng)) known = known.with(color);
     // The subset filter starts each move where the reference believes the robot is.
+    const bool subset_sees_lines = known.contains(FieldColor::Green) && known.contains(FieldColor::White);
     const world::Pose2D believed_start = reference.estimate().mean;
     subset_filter.reset(believed_start, start_sd, rng);
     const world::Pose2D target{along(rng), across(rng), heading(rng)};
@@ -99,6 +139,9 @@ TrainingPhaseResult run_training_phase(const scenario::Scenario& scenario, const
         if (subset_of(colors_of_each[i], known)) subset_seen.push_back(all_seen[i]);
       reference.update(all_seen, rng);
       subset_filter.update(subset_seen, rng);
+      observe_lines(line_points, legs.true_pose(), options, rng, lines_seen);
+      reference.update_lines(lines_seen, line_map, rng);
+      if (subset_sees_lines) subset_filter.update_lines(lines_seen, line_map, rng);
     }
     legs.stop();
     result.robot_seconds += elapsed;

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,7 +55,7 @@ json runs_json(const std::vector<experiments::Table1Run>& runs) {
     json recall = json::object();
     for (const auto& [name, value] : run.recall) recall[name] = value;
     list.push_back({{"config", run.config}, {"start", run.start}, {"planner", run.planner}, {"success", run.success},
-                    {"recall", recall}, {"unlearned", run.unlearned}});
+                    {"recall", recall}, {"learned", run.learned}, {"unlearned", run.unlearned}});
   }
   return list;
 }
@@ -116,8 +117,15 @@ void add_table1_experiment(CLI::App& experiment) {
                       "Localization trials per configuration (0: skip)")->capture_default_str();
   command->add_option("--poses", arguments->options.localization_poses, "Poses per localization trial")
       ->capture_default_str();
-  command->add_flag("--particle-filter", arguments->options.particle_filter,
-                    "Track the pose in learning sessions with the particle filter (default: dead reckoning)");
+  const std::map<std::string, experiments::SessionTracker> trackers = {
+      {"lines", experiments::SessionTracker::LinesAndLandmarks},
+      {"landmarks", experiments::SessionTracker::Landmarks},
+      {"dead-reckoning", experiments::SessionTracker::DeadReckoning}};
+  command->add_option("--tracker", arguments->options.tracker,
+                      "How learning sessions track the pose: lines (lines and landmarks of the known colors), "
+                      "landmarks (landmarks only) or dead-reckoning")
+      ->transform(CLI::CheckedTransformer(trackers, CLI::ignore_case))
+      ->default_str("lines");
   command->add_flag("--json", arguments->json_output, "Print JSON");
   command->callback([arguments] { run_table1(*arguments); });
 }

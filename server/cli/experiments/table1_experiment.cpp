@@ -9,6 +9,7 @@
 
 #include "core/color/evaluation.hpp"
 #include "core/color/training.hpp"
+#include "core/learning/known_color_tracker.hpp"
 #include "core/learning/learning_session.hpp"
 #include "core/learning/localizing_tracker.hpp"
 #include "core/planning/baselines.hpp"
@@ -91,16 +92,21 @@ Execution execute(const scenario::Scenario& scenario, std::size_t start, const p
   std::mt19937_64 filter_rng(seed + 7);
   agent::LocalizingRobot localizing(robot, scenario.field);
   learning::DeadReckoning dead_reckoning(robot);
-  learning::LocalizingTracker filter(localizing, filter_rng);
-  learning::PoseTracker& tracker = options.particle_filter ? static_cast<learning::PoseTracker&>(filter) : dead_reckoning;
+  learning::LocalizingTracker landmarks(localizing, filter_rng);
+  learning::KnownColorTracker lines_and_landmarks(robot, scenario.field, filter_rng);
+  learning::PoseTracker& tracker =
+      options.tracker == SessionTracker::LinesAndLandmarks ? static_cast<learning::PoseTracker&>(lines_and_landmarks)
+      : options.tracker == SessionTracker::Landmarks       ? static_cast<learning::PoseTracker&>(landmarks)
+                                                           : dead_reckoning;
   std::vector<learning::LearningStep> steps;
   for (const planning::PlanStep& step : plan.steps) steps.push_back({step.target, step.color});
   std::mt19937_64 rng(seed);
   Execution execution{false, learning::run_learning_session(robot, scenario.field, scenario.start_poses.at(start), steps,
                                                             tracker, {}, rng),
-                      0};
+                      0, {}};
   for (const learning::StepOutcome& step : execution.session.steps)
-    if (!step.learned) execution.run.unlearned.push_back(std::string(color::name_of(step.color)) + ": " + step.message);
+    (step.learned ? execution.run.learned : execution.run.unlearned)
+        .push_back(std::string(color::name_of(step.color)) + ": " + step.message);
   if (const color::ColorMap* map = execution.session.colors.map()) {
     const color::SegmentationScore score = color::evaluate_segmentation(*map, eval_frames, field_color_names());
     execution.accuracy = score.accuracy();

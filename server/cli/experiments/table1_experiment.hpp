@@ -1,7 +1,8 @@
 #pragma once
 // The paper's Table I on the simulated robot: per configuration, the planner's training phase (MEM and FM),
 // then from each start pose the global plan, the heuristic one of [7] and a random feasible one, each executed
-// by a learning session (core/learning) with dead reckoning (or the particle filter); a plan succeeds when every color is learned and
+// by a learning session (core/learning) that tracks its pose with the lines and landmarks of the colors known
+// so far (or, to compare, landmarks only or dead reckoning); a plan succeeds when every color is learned and
 // the map reaches `min_recall` on each color's object pixels over `eval_frames` ground-truth frames. The first
 // successful global map of each configuration is then measured for localization (the localize experiment) and
 // compared with a map trained on `labelled_frames` ground-truth frames (the hand-labelled baseline).
@@ -15,6 +16,10 @@
 
 namespace autocolor::experiments {
 
+// How the sessions track the pose: learning::KnownColorTracker (lines and landmarks), learning::LocalizingTracker
+// (landmarks only) or learning::DeadReckoning.
+enum class SessionTracker { LinesAndLandmarks, Landmarks, DeadReckoning };
+
 struct Table1Options {
   int starts = 15;               // start poses per configuration (the scenario's, in order)
   std::uint64_t seed = 1;
@@ -23,7 +28,7 @@ struct Table1Options {
   int labelled_frames = 30;
   double min_recall = 0.90;
   int localization_trials = 15, localization_poses = 10;
-  bool particle_filter = false;  // sessions track the pose with the particle filter instead of dead reckoning
+  SessionTracker tracker = SessionTracker::LinesAndLandmarks;
 
   std::string validation_error() const;  // empty when valid
 };
@@ -38,7 +43,7 @@ struct Table1Run {
   std::string config, planner;
   int start = 0;
   bool success = false;
-  std::vector<std::string> unlearned;  // "color: last message" of every step not learned
+  std::vector<std::string> learned, unlearned;  // "color: last message" of every step learned / not learned
   std::vector<std::pair<std::string, double>> recall;  // per target color present in the evaluation frames
 };
 
