@@ -72,17 +72,22 @@ json plan_json(const planning::Plan& plan, const planning::PoseGrid& grid) {
 }
 
 // The store's planner models are keyed by the scenario's name: the daemon on that scenario finds them.
-void store_models(const std::string& db_path, const std::string& scenario_key, const planning::MotionErrorModel& mem,
+void store_models(db::Store& store, const std::string& scenario_key, const planning::MotionErrorModel& mem,
                   const planning::FeasibilityCounts& counts) {
   const auto now_ms =
       std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
   const auto bytes = [](const std::string& text) { return std::vector<std::uint8_t>(text.begin(), text.end()); };
+  store.put_planner_model({db::PlannerModelKind::MotionError, scenario_key, planning::MotionErrorModel::kFormatVersion,
+                           bytes(mem.write()), now_ms});
+  store.put_planner_model({db::PlannerModelKind::Feasibility, scenario_key, planning::FeasibilityCounts::kFormatVersion,
+                           bytes(counts.write()), now_ms});
+}
+
+// Opened before the training phase, so that a file that is not a store fails at once.
+std::optional<db::Store> open_store(const std::string& path) {
+  if (path.empty()) return std::nullopt;
   try {
-    db::Store store(db_path);
-    store.put_planner_model({db::PlannerModelKind::MotionError, scenario_key, planning::MotionErrorModel::kFormatVersion,
-                             bytes(mem.write()), now_ms});
-    store.put_planner_model({db::PlannerModelKind::Feasibility, scenario_key, planning::FeasibilityCounts::kFormatVersion,
-                             bytes(counts.write()), now_ms});
+    return std::optional<db::Store>(std::in_place, path);
   } catch (const db::StoreError& error) {
     throw PlanUsageError(std::string("--db: ") + error.what());
   }
@@ -98,6 +103,7 @@ struct TrainArguments {
 
 void run_train(const TrainArguments& arguments) {
   const scenario::Scenario scene = scenario::load_scenario(arguments.scenario);
+  std::optional<db::Store> store = open_store(arguments.db);
   const planning::PoseGrid grid = planning::PoseGrid::over_play_area(scene.field.play_length_mm, scene.field.play_width_mm);
   planner_training::TrainingPhaseOptions options;
   options.moves = arguments.moves;
@@ -120,7 +126,7 @@ void run_train(const TrainArguments& arguments) {
     write_file(mem_path(arguments.out), mem.write(), "--out");
     write_file(fm_path(arguments.out), phase.counts.write(), "--out");
   }
-  if (!arguments.db.empty()) store_models(arguments.db, scene.name, mem, phase.counts);
+  if (store) store_models(*store, scene.name, mem, phase.counts);
   const json report = {
       {"scenario", scene.name},
       {"moves", arguments.moves},
