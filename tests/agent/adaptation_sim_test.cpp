@@ -17,8 +17,10 @@ const scenario::Scenario& default_scenario() {
 }
 
 // Table II with one illuminant, two objects, one trial: the slow dimming is not a major change; without
-// Adapt_minor the segmentation decays, with it it holds and the range error stays at the ranging's own
-// (≈ 30 mm at 1.5 m). The distance error does not separate the rows here (docs/results-adaptation.md).
+// Adapt_minor the segmentation decays and the objects are lost half-way, with it it holds, the objects stay in
+// view and the range error stays at the ranging's own (≈ 8 mm at 1.5 m). The recognizer rejects the shrunken
+// blobs instead of ranging them wrongly, so the error of the frames that saw the object does not separate
+// the rows (docs/results-adaptation.md).
 TEST(Table2, AdaptMinorKeepsTheMeasurementsUnderASlowChange) {
   Table2Options options;
   options.trials = 1;
@@ -34,7 +36,10 @@ TEST(Table2, AdaptMinorKeepsTheMeasurementsUnderASlowChange) {
   EXPECT_EQ(minor.major_detections, 0);
   EXPECT_GT(minor.minor_updates, 0);
   EXPECT_EQ(minor.undetected_trials, 0);
-  EXPECT_LE(minor.dist_err_mm.mean, 40);
+  EXPECT_LE(minor.dist_err_mm.mean, 25);  // the target
+  // Seen in 80% against 46% of the interval's frames (seed 5).
+  EXPECT_GT(minor.detected_share.mean, none.detected_share.mean + 0.25);
+  EXPECT_LT(none.detected_share.mean, 0.6);
   EXPECT_GT(minor.segmentation.mean, none.segmentation.mean + 0.15);
   EXPECT_GT(minor.segmentation.mean, 0.8);
 }
