@@ -2,3 +2,9 @@ autocolor_test(planning_test
   SOURCES pose_grid_test.cpp learnability_test.cpp cell_smoothing_test.cpp motion_error_model_test.cpp
           feasibility_model_test.cpp sequence_search_test.cpp
   DEPS autocolor::planning)
+
+# Table I on the simulated robot: one challenging configuration, two starts (about 75 s on the loaded 2-core machine).
+autocolor_test(table1_sim_test
+  SOURCES table1_sim_test.cpp
+  DEPS autocolor::table1_experiments)
+target_compile_definitions(table1_sim_test PRIVATE AUTOCOLOR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/robot/scenarios")
