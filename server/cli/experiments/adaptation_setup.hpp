@@ -16,7 +16,10 @@
 
 namespace autocolor::experiments {
 
-inline constexpr int kBaselineFrames = 30;
+// As many random frames as an illumination's statistics hold (IlluminationModel::kDefaultCapacity): the
+// distribution-free 95% bound is then the second-largest leave-one-out mean, so one odd frame (a view filled by
+// one clipped surface) cannot widen it to nearly ln 2 (with 30 frames it is the largest: docs/results-adaptation.md).
+inline constexpr int kBaselineFrames = 50;
 
 inline constexpr int kObjectViewsPerObject = 2;
 inline constexpr double kObjectViewNearMm = 500, kObjectViewFarMm = 2500;
