@@ -1,7 +1,8 @@
 #include "server/daemon/simulated_source.hpp"
 
-#include <numbers>
 #include <stdexcept>
+
+#include "robot/sim/random_views.hpp"
 
 namespace autocolor::daemon {
 
@@ -12,8 +13,7 @@ SimulatedSource::SimulatedSource(scenario::Scenario scenario, std::uint64_t seed
       motion_(scenario_.start_poses.at(0), {0.0, -0.3}),
       schedule_(scenario_.lighting),
       motion_rng_(seed),
-      noise_rng_(seed + 1),
-      offline_simulator_(scenario_) {}
+      noise_rng_(seed + 1) {}
 
 agent::RobotDescription SimulatedSource::describe() const {
   return {"simulated", simulator_.intrinsics(), true, std::nullopt};
@@ -42,24 +42,8 @@ void SimulatedSource::change_lighting(const Lighting& target, LightingChange cha
 
 std::vector<color::LabelledFrame> SimulatedSource::render_labelled_frames(const Lighting& lighting, int count,
                                                                           std::uint64_t seed) const {
-  // Random poses over the playing area and head angles that look at the field, as `autocolor sim dataset`.
-  std::mt19937_64 rng(seed);
-  const auto& field = scenario_.field;
-  std::uniform_real_distribution<double> x(-0.5 * field.play_length_mm, 0.5 * field.play_length_mm);
-  std::uniform_real_distribution<double> y(-0.5 * field.play_width_mm, 0.5 * field.play_width_mm);
-  std::uniform_real_distribution<double> heading(-std::numbers::pi, std::numbers::pi);
-  std::uniform_real_distribution<double> pan(world::deg_to_rad(-75), world::deg_to_rad(75));
-  std::uniform_real_distribution<double> tilt(world::deg_to_rad(-35), world::deg_to_rad(5));
-  std::vector<color::LabelledFrame> frames;
-  std::lock_guard lock(offline_mutex_);
-  sim::SimulatedFrame frame;
-  for (int i = 0; i < count; ++i) {
-    const world::Pose2D body{x(rng), y(rng), heading(rng)};
-    const world::HeadAngles head{pan(rng), tilt(rng)};
-    offline_simulator_.render(world::camera_pose(body, head), lighting, rng, frame);
-    frames.push_back({frame.image.clone(), frame.labels.clone()});
-  }
-  return frames;
+  // Its own renderer, so a job's rendering never touches the loop's.
+  return sim::render_labelled_frames(scenario_, lighting, count, seed);
 }
 
 }  // namespace autocolor::daemon

@@ -3,7 +3,6 @@
 // Built from robot/sim's parts (FrameSimulator, LeggedMotion) like sim::SimulatedRobot, because the daemon
 // changes the light while running, which SimulatedRobot's fixed scenario schedule does not allow.
 
-#include <mutex>
 #include <random>
 
 #include "core/agent/robot.hpp"
@@ -44,9 +43,6 @@ class SimulatedSource final : public agent::Robot, public SimulationAccess {
   double time_s_ = 0;
   std::uint64_t frames_ = 0;
   sim::SimulatedFrame frame_;
-  // A second renderer for labelled frames, so a job's rendering never touches the loop's.
-  mutable std::mutex offline_mutex_;
-  mutable sim::FrameSimulator offline_simulator_;
 };
 
 }  // namespace autocolor::daemon

@@ -9,30 +9,9 @@
 #include "core/color/label.hpp"
 #include "core/illumination/rg_histogram.hpp"
 #include "robot/sim/frame_simulator.hpp"
+#include "robot/sim/random_views.hpp"
 
 namespace autocolor::experiments {
-
-std::vector<color::LabelledFrame> random_labelled_frames(const scenario::Scenario& scenario,
-                                                         const scenario::Lighting& lighting, int count,
-                                                         std::uint64_t seed) {
-  sim::FrameSimulator simulator(scenario);
-  std::mt19937_64 rng(seed);
-  const auto& field = scenario.field;
-  std::uniform_real_distribution<double> x(-0.5 * field.play_length_mm, 0.5 * field.play_length_mm);
-  std::uniform_real_distribution<double> y(-0.5 * field.play_width_mm, 0.5 * field.play_width_mm);
-  std::uniform_real_distribution<double> heading(-std::numbers::pi, std::numbers::pi);
-  std::uniform_real_distribution<double> pan(world::deg_to_rad(-75), world::deg_to_rad(75));
-  std::uniform_real_distribution<double> tilt(world::deg_to_rad(-35), world::deg_to_rad(5));
-  std::vector<color::LabelledFrame> frames;
-  sim::SimulatedFrame frame;
-  for (int i = 0; i < count; ++i) {
-    const world::Pose2D body{x(rng), y(rng), heading(rng)};
-    const world::HeadAngles head{pan(rng), tilt(rng)};
-    simulator.render(world::camera_pose(body, head), lighting, rng, frame);
-    frames.push_back({frame.image.clone(), frame.labels.clone()});
-  }
-  return frames;
-}
 
 std::vector<color::LabelledFrame> object_views(const scenario::Scenario& scenario, const scenario::Lighting& lighting,
                                                int per_object, std::uint64_t seed) {
@@ -67,7 +46,7 @@ std::vector<color::LabelledFrame> object_views(const scenario::Scenario& scenari
 
 agent::KnownIllumination baseline_illumination(const scenario::Scenario& scenario, const scenario::Lighting& lighting,
                                                std::string name, std::uint64_t seed, int frames) {
-  std::vector<color::LabelledFrame> labelled = random_labelled_frames(scenario, lighting, frames, seed);
+  std::vector<color::LabelledFrame> labelled = sim::render_labelled_frames(scenario, lighting, frames, seed);
   // The statistics are the random frames' (images met while moving about); the map also learns from views of
   // every object, so that no color is missing (30 random frames may never see the small ball).
   std::vector<illumination::RgPdf> histograms;

@@ -30,11 +30,6 @@ inline constexpr double kObjectViewNearMm = 500, kObjectViewFarMm = 2500;
 agent::KnownIllumination baseline_illumination(const scenario::Scenario& scenario, const scenario::Lighting& lighting,
                                                std::string name, std::uint64_t seed, int frames = kBaselineFrames);
 
-// Labelled frames at random poses and head angles over the playing area (the `sim dataset` distribution).
-std::vector<color::LabelledFrame> random_labelled_frames(const scenario::Scenario& scenario,
-                                                         const scenario::Lighting& lighting, int count,
-                                                         std::uint64_t seed);
-
 // `per_object` labelled frames aimed at each object (beacons, goals, the ball) from random standpoints on the
 // playing area kObjectViewNearMm..kObjectViewFarMm away.
 std::vector<color::LabelledFrame> object_views(const scenario::Scenario& scenario, const scenario::Lighting& lighting,

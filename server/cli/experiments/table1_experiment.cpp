@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <numbers>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -14,7 +13,7 @@
 #include "core/learning/localizing_tracker.hpp"
 #include "core/planning/baselines.hpp"
 #include "core/planning/sequence_search.hpp"
-#include "robot/sim/frame_simulator.hpp"
+#include "robot/sim/random_views.hpp"
 #include "robot/sim/simulated_robot.hpp"
 #include "robot/training/training_phase.hpp"
 
@@ -39,25 +38,6 @@ double milliseconds_since(Clock::time_point start) {
 const std::vector<color::FieldColor> kLearnedColors = {color::FieldColor::Green, color::FieldColor::White,
                                                        color::FieldColor::Pink, color::FieldColor::Yellow,
                                                        color::FieldColor::Blue};
-
-// Ground-truth frames at random poses and head angles under the light at time 0.
-std::vector<color::LabelledFrame> ground_truth_frames(const scenario::Scenario& scenario, int count, std::uint64_t seed) {
-  sim::FrameSimulator simulator(scenario);
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> x(-0.5 * scenario.field.play_length_mm, 0.5 * scenario.field.play_length_mm);
-  std::uniform_real_distribution<double> y(-0.5 * scenario.field.play_width_mm, 0.5 * scenario.field.play_width_mm);
-  std::uniform_real_distribution<double> heading(-std::numbers::pi, std::numbers::pi);
-  std::uniform_real_distribution<double> pan(world::deg_to_rad(-75), world::deg_to_rad(75));
-  std::uniform_real_distribution<double> tilt(world::deg_to_rad(-35), world::deg_to_rad(5));
-  std::vector<color::LabelledFrame> frames;
-  sim::SimulatedFrame frame;
-  for (int i = 0; i < count; ++i) {
-    simulator.render(world::camera_pose({x(rng), y(rng), heading(rng)}, {pan(rng), tilt(rng)}), scenario.lighting.at(0),
-                     rng, frame);
-    frames.push_back({frame.image.clone(), frame.labels.clone()});
-  }
-  return frames;
-}
 
 const std::vector<std::string>& field_color_names() {
   static const std::vector<std::string> names(color::kFieldColorNames.begin(), color::kFieldColorNames.end());
@@ -147,7 +127,8 @@ Table1Result run_table1_experiment(const std::vector<scenario::Scenario>& scenar
     const planning::FeasibilityModel fm = planning::FeasibilityModel::build(scene.field, grid, {}, phase.counts);
     const planning::PathEvaluator evaluator(fm, mem, {});
 
-    const std::vector<color::LabelledFrame> eval_frames = ground_truth_frames(scene, options.eval_frames, config_seed + 1);
+    const std::vector<color::LabelledFrame> eval_frames =
+        sim::render_labelled_frames(scene, scene.lighting.at(0), options.eval_frames, config_seed + 1);
     std::optional<color::ColorMap> first_learned;
     for (int start = 0; start < options.starts; ++start) {
       const world::Pose2D start_pose = scene.start_poses[static_cast<std::size_t>(start)];
@@ -179,10 +160,10 @@ Table1Result run_table1_experiment(const std::vector<scenario::Scenario>& scenar
     // The hand-labelled baseline, and localization with both maps.
     color::TrainingOptions labelled_training;
     std::mt19937_64 labelled_rng(config_seed + 2);
+    const std::vector<color::LabelledFrame> labelled_frames =
+        sim::render_labelled_frames(scene, scene.lighting.at(0), options.labelled_frames, config_seed + 3);
     const color::ColorMap labelled =
-        color::train_color_map(ground_truth_frames(scene, options.labelled_frames, config_seed + 3), field_color_names(),
-                               labelled_training, labelled_rng)
-            .map;
+        color::train_color_map(labelled_frames, field_color_names(), labelled_training, labelled_rng).map;
     result.segmentation_labeled.push_back(color::evaluate_segmentation(labelled, eval_frames, field_color_names()).accuracy());
     if (options.localization_trials > 0) {
       LocalizeExperimentOptions localize;

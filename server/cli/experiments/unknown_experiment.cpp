@@ -8,6 +8,7 @@
 #include "core/learning/localizing_tracker.hpp"
 #include "core/planning/path_evaluation.hpp"
 #include "core/planning/sequence_search.hpp"
+#include "robot/sim/random_views.hpp"
 #include "robot/training/training_phase.hpp"
 #include "server/cli/experiments/adaptation_setup.hpp"
 
@@ -182,7 +183,7 @@ UnknownLightResult run_unknown_light_experiment(const scenario::Scenario& base, 
   result.illuminations = adapter.known().size();
 
   const std::vector<color::LabelledFrame> frames =
-      random_labelled_frames(base, options.unknown, options.evaluation_frames, master());
+      sim::render_labelled_frames(base, options.unknown, options.evaluation_frames, master());
   result.accuracy_known_map = mean_accuracy(known_map, frames);
   if (adapter.known().size() > 1) result.accuracy_learned = mean_accuracy(adapter.known()[1].map, frames);
   result.accuracy_baseline =
