@@ -8,6 +8,7 @@ autocolor_library(learning
     learning_session.cpp
     localizing_tracker.cpp
     known_color_tracker.cpp
+    structure_plan.cpp
     internal/ray_cast.cpp
     internal/known_colors.cpp
     internal/anchor.cpp

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/learning/structure_plan.hpp"
 #include "core/planning/path_evaluation.hpp"
 #include "core/planning/pose_grid.hpp"
 #include "core/planning/sequence_search.hpp"
@@ -56,18 +57,6 @@ PlannerModels load_planner_model_files(const std::string& prefix) {
   }
 }
 
-std::vector<learning::LearningStep> structure_plan(const world::FieldStructure& field) {
-  const auto in_front = [&field](const char* id, FieldColor color) {
-    const world::FieldObject* object = field.find(id);
-    if (!object) throw std::invalid_argument(std::string("structure plan: the field has no object '") + id + "'");
-    const Eigen::Vector2d towards_centre = -object->position.normalized();
-    const Eigen::Vector2d at = object->position + 1100 * towards_centre;
-    return learning::LearningStep{{at.x(), at.y(), std::atan2(-towards_centre.y(), -towards_centre.x())}, color};
-  };
-  return {in_front("goal-yellow", FieldColor::Yellow), in_front("beacon-pink-yellow", FieldColor::Pink),
-          in_front("beacon-pink-blue", FieldColor::Blue)};
-}
-
 struct LearningPlanner::Evaluator {
   Evaluator(const world::FieldStructure& field, PlannerModels models)
       : motion_error(std::move(models.motion_error)),
@@ -108,7 +97,7 @@ LearningPlan LearningPlanner::plan(const world::Pose2D& start) const {
   } else {
     plan.method = "structure-derived plan (no trained planner models: run `autocolor plan train --db`)";
   }
-  plan.steps = structure_plan(field_);
+  plan.steps = learning::structure_plan(field_);
   return plan;
 }
 

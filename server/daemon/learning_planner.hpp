@@ -60,9 +60,4 @@ class LearningPlanner {
   std::unique_ptr<Evaluator> evaluator_;
 };
 
-// The structure-derived plan: yellow from 1.1 m in front of its goal towards the field's centre, then pink from
-// the beacon whose other band is yellow (the structure anchors it by the yellow already known), then blue from
-// the pink-blue beacon. Throws std::invalid_argument when the field lacks one of those objects.
-std::vector<learning::LearningStep> structure_plan(const world::FieldStructure& field);
-
 }  // namespace autocolor::daemon

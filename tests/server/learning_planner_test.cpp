@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../db/store_fixtures.hpp"
+#include "core/learning/structure_plan.hpp"
 #include "server/daemon/learning_planner.hpp"
 
 namespace autocolor::daemon {
@@ -27,7 +28,7 @@ world::FieldStructure three_object_field() {
 
 TEST(DaemonLearningPlanner, StructurePlanStandsOffEachObjectTowardsTheCentreAndFacesIt) {
   const world::FieldStructure field = three_object_field();
-  const auto steps = structure_plan(field);
+  const auto steps = learning::structure_plan(field);
   ASSERT_EQ(steps.size(), 3u);
   const FieldColor colors[] = {FieldColor::Yellow, FieldColor::Pink, FieldColor::Blue};
   for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -56,7 +57,7 @@ TEST(DaemonLearningPlanner, AFieldWithoutTheObjectsIsABadInputNamingTheObject) {
   world::FieldStructure field = three_object_field();
   field.objects.pop_back();
   try {
-    structure_plan(field);
+    learning::structure_plan(field);
     FAIL() << "no error";
   } catch (const std::invalid_argument& error) {
     EXPECT_NE(std::string(error.what()).find("beacon-pink-blue"), std::string::npos) << error.what();

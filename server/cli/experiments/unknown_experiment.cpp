@@ -6,6 +6,7 @@
 
 #include "core/agent/localizing_robot.hpp"
 #include "core/learning/localizing_tracker.hpp"
+#include "core/learning/structure_plan.hpp"
 #include "core/planning/path_evaluation.hpp"
 #include "core/planning/sequence_search.hpp"
 #include "robot/sim/random_views.hpp"
@@ -27,21 +28,6 @@ std::string UnknownLightOptions::validation_error() const {
 }
 
 namespace {
-
-// The fallback plan: each moving color from 1.1 m in front of an object that shows it, towards the field's
-// centre; yellow first (from its goal), then pink from the beacon whose other band is yellow (anchored by it),
-// then blue (as the heuristic sequences of the paper's [7]).
-std::vector<learning::LearningStep> structure_plan(const world::FieldStructure& field) {
-  const auto in_front = [](const world::FieldObject* object, FieldColor color) {
-    if (!object) throw std::invalid_argument("unknown-light experiment: the scenario lacks a default-field object");
-    const Eigen::Vector2d towards_centre = -object->position.normalized();
-    const Eigen::Vector2d at = object->position + 1100 * towards_centre;
-    return learning::LearningStep{{at.x(), at.y(), std::atan2(-towards_centre.y(), -towards_centre.x())}, color};
-  };
-  return {in_front(field.find("goal-yellow"), FieldColor::Yellow),
-          in_front(field.find("beacon-pink-yellow"), FieldColor::Pink),
-          in_front(field.find("beacon-pink-blue"), FieldColor::Blue)};
-}
 
 // Algorithm 2 lines 1-5 on the scenario's field: the training phase, then the motion error and feasibility
 // models the search evaluates paths with.
@@ -100,12 +86,12 @@ class SessionLearner final : public agent::IlluminationLearner {
   std::vector<learning::LearningStep> plan_from(const world::Pose2D& start) {
     if (!planner_) {
       plan_method = "structure-derived plan (no planner)";
-      return structure_plan(field_);
+      return learning::structure_plan(field_);
     }
     const planning::SearchResult searched = planning::search_plan(planner_->evaluator, start);
     if (!searched.plan) {
       plan_method = "structure-derived plan (the global planner found no path)";
-      return structure_plan(field_);
+      return learning::structure_plan(field_);
     }
     plan_method = "global planner (p = " + std::to_string(searched.plan->success_probability) + ")";
     std::vector<learning::LearningStep> steps;
