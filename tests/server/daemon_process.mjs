@@ -2,7 +2,7 @@
 // AUTOCOLOR_BIN names the executable, AUTOCOLOR_WEB the web/ folder whose node_modules hold the npm packages.
 
 import { spawn } from "node:child_process";
-import { mkdtempSync } from "node:fs";
+import { mkdtempSync, rmSync } from "node:fs";
 import { createRequire } from "node:module";
 import { tmpdir } from "node:os";
 import path from "node:path";
@@ -14,8 +14,16 @@ if (!bin || !webDir) throw new Error("set AUTOCOLOR_BIN (the autocolor executabl
 // npm packages installed in web/ by scripts/install-deps.sh.
 export const requireFromWeb = createRequire(path.join(webDir, "package.json"));
 
+// Every folder handed out is removed when the test file's process exits (stores, exports, browser profiles).
+const temporaryFolders = [];
+process.once("exit", () => {
+  for (const folder of temporaryFolders) rmSync(folder, { recursive: true, force: true });
+});
+
 export function temporaryFolder() {
-  return mkdtempSync(path.join(tmpdir(), "autocolor-test-"));
+  const folder = mkdtempSync(path.join(tmpdir(), "autocolor-test-"));
+  temporaryFolders.push(folder);
+  return folder;
 }
 
 // Resolves once the daemon prints its ports; rejects with its output if it exits first or takes too long.
