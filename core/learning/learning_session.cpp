@@ -12,6 +12,7 @@ std::string SessionOptions::validation_error() const {
   if (max_settle_frames < 0 || !(settled_head_rad > 0)) return "max_settle_frames must be >= 0, settled_head_rad > 0";
   if (!(max_walk_s > 0)) return "max_walk_s must be > 0";
   if (!(illumination_frame_share >= 0 && illumination_frame_share <= 1)) return "illumination_frame_share must be in [0, 1]";
+  if (trusted_scanned_white_samples < 1) return "trusted_scanned_white_samples must be >= 1";
   if (std::string error = extraction.validation_error(); !error.empty()) return "extraction: " + error;
   if (std::string error = fit.map.validation_error(); !error.empty()) return "fit.map: " + error;
   return {};
@@ -76,7 +77,7 @@ class Session {
     const agent::CameraFrame seen = frame();
     const BelievedView view{exact_pose.value_or(tracker_.pose()), seen.head,
                             exact_pose ? PoseUncertainty{} : tracker_.uncertainty(), options_.head_geometry};
-    if (!outcome.scanned && result_.colors.knows(FieldColor::White)) {
+    if (!outcome.scanned && result_.colors.knows(FieldColor::White) && pools_white()) {
       const ExtractionResult white = extract_color_samples(field_, intrinsics_, view, seen.image, FieldColor::White,
                                                            result_.colors.map(), options_.extraction);
       // Only from a well-registered view: a white region misplaced by pose error would teach white the carpet.
@@ -127,12 +128,18 @@ class Session {
         for (int i = 0; i < options_.frames_per_scan_pan; ++i) sample_frame(color, outcome, samples, start_);
       }
     outcome.believed_pose = start_;
-    if (color == FieldColor::White) white_pool_ = samples;
+    if (color == FieldColor::White) {
+      white_pool_ = samples;
+      scanned_white_samples_ = samples.size();
+    }
     finish(outcome, samples);
   }
 
-  // White seen from one pose covers too few of its looks (near and far lines, poles): every planned pose adds
-  // its white to the pool and white is refitted on all of it.
+  // White seen from one pose covers too few of its looks (near and far lines, poles): when the start scan found
+  // little white, every planned pose adds its white to the pool and white is refitted on all of it. A scan with
+  // plenty of white (taken at the exact start pose) is kept: refits on pooled samples then only lost recall.
+  bool pools_white() const { return scanned_white_samples_ < options_.trusted_scanned_white_samples; }
+
   void refit_white(std::size_t pooled_before) {
     if (white_pool_.size() > pooled_before && result_.colors.knows(FieldColor::White))
       result_.colors.learn(FieldColor::White, white_pool_, rng_);
@@ -179,6 +186,7 @@ class Session {
   SessionResult result_;
   world::Pose2D start_;
   std::vector<cv::Vec3b> white_pool_;
+  std::size_t scanned_white_samples_ = 0;
 };
 
 }  // namespace

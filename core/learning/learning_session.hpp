@@ -56,6 +56,10 @@ struct SessionOptions {
   // Each planned pose's frames also add white (lines, poles) to the scanned white samples, and white is refitted
   // on them all, when the extraction needed at most this margin (the pose was known well there).
   int max_pooled_white_margin_px = 4;
+  // A start scan with at least this many white samples is kept as white's model and nothing is pooled (in the
+  // challenge configurations, scans of 1649 and 12253 samples gave 99.7-100% white recall on their own and
+  // 83-98% after pooled refits; scans of 139 and 412 gave 61-83% alone and 86-98% pooled).
+  std::size_t trusted_scanned_white_samples = 1000;
   world::HeadAngles walking_head{0.0, -0.1};
   double illumination_frame_share = 0.15;  // chance each frame joins the illumination's histograms
   std::size_t max_illumination_histograms = 50;
