@@ -11,7 +11,6 @@ std::string SessionOptions::validation_error() const {
   if (frames_per_scan_pan < 1 || frames_per_look < 1) return "frames_per_scan_pan and frames_per_look must be >= 1";
   if (max_settle_frames < 0 || !(settled_head_rad > 0)) return "max_settle_frames must be >= 0, settled_head_rad > 0";
   if (!(max_walk_s > 0)) return "max_walk_s must be > 0";
-  if (!(illumination_frame_share >= 0 && illumination_frame_share <= 1)) return "illumination_frame_share must be in [0, 1]";
   if (trusted_scanned_white_samples < 1) return "trusted_scanned_white_samples must be >= 1";
   if (std::string error = extraction.validation_error(); !error.empty()) return "extraction: " + error;
   if (std::string error = fit.map.validation_error(); !error.empty()) return "fit.map: " + error;
@@ -50,12 +49,28 @@ class Session {
     std::optional<agent::CameraFrame> frame = tracker_.next_frame(result_.colors.map());
     if (!frame) throw std::runtime_error("learning session: the robot's camera ended mid-session");
     ++result_.frames;
-    if (result_.illumination_histograms.size() < options_.max_illumination_histograms &&
-        std::bernoulli_distribution(options_.illumination_frame_share)(rng_)) {
-      illumination::RgHistogram histogram = illumination::rg_histogram(frame->image);
-      if (histogram.pixel_count() > 0) result_.illumination_histograms.push_back(histogram.pdf());
-    }
+    sample_for_illumination(frame->image);
     return std::move(*frame);
+  }
+
+  // A uniform sample of the session's frames (reservoir sampling), so the illumination's statistics cover the
+  // walks and every look, not only the first seconds at the start pose: statistics of the start scan alone
+  // made the adapter find the same light out of range once the robot saw the field from elsewhere.
+  void sample_for_illumination(const color::YccImage& image) {
+    std::vector<illumination::RgPdf>& kept = result_.illumination_histograms;
+    ++illumination_candidates_;
+    std::size_t slot = kept.size();
+    if (kept.size() >= options_.max_illumination_histograms) {
+      slot = std::uniform_int_distribution<std::size_t>(0, illumination_candidates_ - 1)(rng_);
+      if (slot >= kept.size()) return;
+    }
+    const illumination::RgHistogram histogram = illumination::rg_histogram(image);
+    if (histogram.pixel_count() == 0) return;
+    if (slot == kept.size()) {
+      kept.push_back(histogram.pdf());
+    } else {
+      kept[slot] = histogram.pdf();
+    }
   }
 
   // Points the head and waits until the joints report it there (or the wait runs out).
@@ -187,6 +202,7 @@ class Session {
   world::Pose2D start_;
   std::vector<cv::Vec3b> white_pool_;
   std::size_t scanned_white_samples_ = 0;
+  std::size_t illumination_candidates_ = 0;  // frames offered to the illumination's sample so far
 };
 
 }  // namespace

@@ -2,7 +2,7 @@
 // A learning session (Algorithm 2 line 9, Algorithm 1 lines 2-3): green and white by scanning in place at the
 // start pose, then each planned (pose, color) step through an agent::Robot: walk there from the believed pose,
 // point the head at the color's best band, take samples over a few frames, fit the color, rebuild the map.
-// Frames picked at random on the way give the illumination's (r, g) histograms. Time is the robot's.
+// A uniform sample of all its frames gives the illumination's (r, g) histograms. Time is the robot's.
 
 #include <cstddef>
 #include <functional>
@@ -61,8 +61,7 @@ struct SessionOptions {
   // 83-98% after pooled refits; scans of 139 and 412 gave 61-83% alone and 86-98% pooled).
   std::size_t trusted_scanned_white_samples = 1000;
   world::HeadAngles walking_head{0.0, -0.1};
-  double illumination_frame_share = 0.15;  // chance each frame joins the illumination's histograms
-  std::size_t max_illumination_histograms = 50;
+  std::size_t max_illumination_histograms = 50;  // a uniform sample of all the session's frames
   world::HeadGeometry head_geometry;
   ExtractionOptions extraction;
   FitOptions fit;
