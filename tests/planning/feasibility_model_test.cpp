@@ -54,7 +54,8 @@ TEST(FeasibilityModel, CountsMoveProbabilitiesFromThePriorTowardsTheSuccessRate)
   const int cell = kGrid.flat({4, 3, 0});
   const world::Pose2D pose = kGrid.centre(cell);
   for (int i = 0; i < 200; ++i) counts.record(pose, FieldColor::Yellow, kKnownBeforeMoving, i % 4 == 0);  // 25%
-  const FeasibilityOptions no_smoothing{.smoothing = {.sigma_cells = 1, .radius_cells = 0}};
+  FeasibilityOptions no_smoothing;
+  no_smoothing.smoothing = {.sigma_cells = 1, .radius_cells = 0};
   const FeasibilityModel model = FeasibilityModel::build(kField, kGrid, no_smoothing, counts);
   // (50 + 2 · 0.9) / (200 + 2)
   EXPECT_NEAR(model.probability(cell, FieldColor::Yellow, kKnownBeforeMoving), (50 + 1.8) / 202, 1e-12);
