@@ -6,15 +6,6 @@
 
 namespace autocolor::localization {
 
-namespace {
-double distance_to_segment(const Eigen::Vector2d& point, const world::LineSegment& segment) {
-  const Eigen::Vector2d along = segment.to - segment.from;
-  const double length_squared = along.squaredNorm();
-  const double t = length_squared > 0 ? std::clamp((point - segment.from).dot(along) / length_squared, 0.0, 1.0) : 0.0;
-  return (segment.from + t * along - point).norm();
-}
-}  // namespace
-
 LineMap::LineMap(const world::FieldStructure& field, double cell_mm, double margin_mm)
     : cell_mm_(cell_mm),
       origin_x_(-0.5 * field.carpet_length_mm - margin_mm),
@@ -27,13 +18,8 @@ LineMap::LineMap(const world::FieldStructure& field, double cell_mm, double marg
   for (int row = 0; row < rows_; ++row)
     for (int column = 0; column < columns_; ++column) {
       const Eigen::Vector2d point(origin_x_ + column * cell_mm_, origin_y_ + row * cell_mm_);
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const world::LineSegment& segment : field.line_segments)
-        nearest = std::min(nearest, distance_to_segment(point, segment));
-      for (const world::LineCircle& circle : field.line_circles)
-        nearest = std::min(nearest, std::abs((point - circle.centre).norm() - circle.radius_mm));
       distance_[static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(column)] =
-          static_cast<float>(nearest);
+          static_cast<float>(field.distance_to_nearest_line(point));
     }
 }
 

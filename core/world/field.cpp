@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace autocolor::world {
 
@@ -38,6 +39,14 @@ bool FieldStructure::on_line(const Eigen::Vector2d& point) const {
   for (const LineCircle& circle : line_circles)
     if (std::abs((point - circle.centre).norm() - circle.radius_mm) <= half_width) return true;
   return false;
+}
+
+double FieldStructure::distance_to_nearest_line(const Eigen::Vector2d& point) const {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const LineSegment& segment : line_segments) nearest = std::min(nearest, distance_to_segment(point, segment));
+  for (const LineCircle& circle : line_circles)
+    nearest = std::min(nearest, std::abs((point - circle.centre).norm() - circle.radius_mm));
+  return nearest;
 }
 
 bool FieldStructure::on_carpet(const Eigen::Vector2d& point) const {

@@ -64,6 +64,8 @@ struct FieldStructure {
   std::vector<const FieldObject*> objects_with_color(FieldColor color) const;
   // Whether a field point (mm) lies on a painted line.
   bool on_line(const Eigen::Vector2d& point) const;
+  // Distance (mm) from a field point to the nearest painted line's centre line; infinity without lines.
+  double distance_to_nearest_line(const Eigen::Vector2d& point) const;
   bool on_carpet(const Eigen::Vector2d& point) const;
 };
 
