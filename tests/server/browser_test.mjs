@@ -50,18 +50,20 @@ test("the dashboard shows learning, live images, plot points, the estimate, a li
 
   // The particle filter's estimate with its spread, and a lighting preset that halves the light.
   await page.waitForFunction(() => /estimate x -?\d+ ± \d+ mm/.test(document.getElementById("pose-text").textContent), null, { timeout: 20000 });
+  // Counted before the light changes: the adapter's own session for the dimmed light, if it runs before the
+  // button is pressed, adds its row before the count below could see it.
+  const rows = await page.evaluate(() => document.querySelectorAll("#illuminations tbody tr").length);
   await page.click('#lighting-presets button[data-preset="dim"]');
   await page.waitForFunction(() => /light 500 lux, 3500 K/.test(document.getElementById("current-illumination").textContent), null, { timeout: 20000 });
 
   // A learn job asked for by hand (the dimmed light may already have started one of the adapter's own: then
   // the button's request is refused and that job is followed instead).
   await page.waitForFunction(() => !document.getElementById("relearn").disabled, null, { timeout: 150000 });
-  const rows = await page.evaluate(() => document.querySelectorAll("#illuminations tbody tr").length);
   await page.click("#relearn");
   await page.waitForFunction(() => /job \d+: running/.test(document.getElementById("job-text").textContent), null,
                              { timeout: 30000, polling: 10 });
   await page.waitForFunction(() => /succeeded/.test(document.getElementById("job-text").textContent), null, { timeout: 150000 });
   assert.equal(await page.evaluate(() => Number(document.getElementById("job-progress").value)), 1);
-  await page.waitForFunction((n) => document.querySelectorAll("#illuminations tbody tr").length > n, rows, { timeout: 10000 });
+  await page.waitForFunction((n) => document.querySelectorAll("#illuminations tbody tr").length > n, rows, { timeout: 30000 });
   assert.deepEqual(errors, []);
 });
