@@ -18,10 +18,22 @@ using nlohmann::json;
 struct Table3Arguments {
   std::string scenario;  // empty: the shipped default scenario
   experiments::Table3Options options;
+  std::vector<std::string> conditions;  // CHANGE:ADAPT; empty: the paper's six rows
   bool json_output = false;
 };
 
-void run_table3(const Table3Arguments& arguments) {
+// "slow:both" -> one of the paper's rows; a condition the table does not have is an error naming it.
+experiments::Table3Condition parse_condition(const std::string& text) {
+  for (const experiments::Table3Condition& condition : experiments::paper_table3_conditions())
+    if (text == std::string(experiments::light_change_name(condition.change)) + ":" +
+                    agent::adapt_mode_name(condition.adapt))
+      return condition;
+  throw std::invalid_argument("table3: --condition '" + text +
+                              "' is not one of constant:none, slow:major, slow:both, sudden:minor, sudden:both, "
+                              "sudden+slow:both");
+}
+
+void run_table3_rows(const Table3Arguments& arguments) {
   const experiments::Table3Options& options = arguments.options;
   if (const std::string error = options.validation_error(); !error.empty())
     throw std::invalid_argument("table3: " + error);
@@ -66,6 +78,14 @@ void run_table3(const Table3Arguments& arguments) {
   std::printf("  %.0f s robot time, %.1f s wall\n", result.robot_seconds, wall_s);
 }
 
+void run_table3(Table3Arguments arguments) {
+  if (!arguments.conditions.empty()) {
+    arguments.options.conditions.clear();
+    for (const std::string& text : arguments.conditions) arguments.options.conditions.push_back(parse_condition(text));
+  }
+  run_table3_rows(arguments);
+}
+
 }  // namespace
 
 void add_table3_experiment(CLI::App& experiment) {
@@ -78,6 +98,8 @@ void add_table3_experiment(CLI::App& experiment) {
   command->add_option("--seed", arguments->options.seed, "Seed of the whole run")->capture_default_str();
   command->add_option("--time-limit", arguments->options.time_limit_s, "Seconds of robot time before a fail")
       ->capture_default_str();
+  command->add_option("--condition", arguments->conditions,
+                      "Only these rows (repeatable), e.g. slow:both; the trials' seeds stay those of the full table");
   command->add_flag("--json", arguments->json_output, "Print JSON");
   command->callback([arguments] { run_table3(*arguments); });
 }
