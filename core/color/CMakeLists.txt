@@ -3,6 +3,7 @@ autocolor_library(color
     ycbcr.cpp
     gaussian_model.cpp
     histogram_model.cpp
+    histogram_blur.cpp
     color_model.cpp
     color_map.cpp
     internal/table_builder.cpp

@@ -5,7 +5,16 @@
 #include <string>
 #include <variant>
 
+#include "core/color/histogram_blur.hpp"
+
 namespace autocolor::learning {
+
+Eigen::Matrix3d view_prior_covariance(const Eigen::Vector3d& levels, const FitOptions& options) {
+  const Eigen::Vector3d from_black = levels - Eigen::Vector3d(0, 128, 128);
+  Eigen::Matrix3d prior = options.shading_sd_share * options.shading_sd_share * from_black * from_black.transpose();
+  prior.diagonal().tail<2>().array() += options.view_chroma_sd * options.view_chroma_sd;
+  return prior;
+}
 
 LearnedColors::LearnedColors(const FitOptions& options) : options_(options) {
   assert(options_.map.validation_error().empty() && options_.max_samples >= 2);
@@ -21,10 +30,12 @@ const color::ModelChoice& LearnedColors::learn(FieldColor color, std::span<const
     samples = subsample;
   }
   color::ModelChoice choice = color::choose_color_model(samples, options_.model_choice, rng);
+  const auto view_prior = [this](const Eigen::Vector3d& levels) { return view_prior_covariance(levels, options_); };
   if (auto* gaussian = std::get_if<color::GaussianModel>(&choice.model)) {
-    const Eigen::Vector3d from_black = gaussian->mean - Eigen::Vector3d(0, 128, 128);
-    gaussian->covariance += options_.shading_sd_share * options_.shading_sd_share * from_black * from_black.transpose();
-    gaussian->covariance.diagonal().tail<2>().array() += options_.view_chroma_sd * options_.view_chroma_sd;
+    gaussian->covariance += view_prior(gaussian->mean);
+  } else {
+    auto& histogram = std::get<color::HistogramModel>(choice.model);
+    histogram = color::blur_histogram(histogram, view_prior);
   }
   choices_[color::label_of(color)] = std::move(choice);
 

@@ -9,6 +9,8 @@
 #include <span>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/color/color_map.hpp"
 #include "core/color/color_model.hpp"
 #include "core/color/label.hpp"
@@ -20,8 +22,10 @@ using color::FieldColor;
 struct FitOptions {
   std::size_t max_samples = 4000;  // a larger sample is subsampled uniformly (the bootstrap's cost grows with it)
   // One pose sees a surface under one light geometry; from elsewhere it is lit more or less (shading scales
-  // RGB, so in YCbCr it moves along the line from black (0, 128, 128) through the mean). A Gaussian gets this
-  // share of its mean's distance from black as extra sd along that line, so the map generalises across views.
+  // RGB, so in YCbCr it moves along the line from black (0, 128, 128) through the color). A learned model gets
+  // this share of the color's distance from black as extra sd along that line, so the map generalises across
+  // views: a Gaussian around its mean, a histogram around each of its bins (blur_histogram: else a view 15%
+  // darker falls into empty bins and is not the color at all).
   double shading_sd_share = 0.25;
   // The camera's color processing is not linear (gamma, saturation), so other views also drift in chroma a
   // little off that line: this much extra sd (levels) in Cb and Cr.
@@ -29,6 +33,9 @@ struct FitOptions {
   color::ModelChoiceOptions model_choice;
   color::ColorMapOptions map;
 };
+
+// The covariance (levels², YCbCr) other views of a surface seen at `levels` add to its model.
+Eigen::Matrix3d view_prior_covariance(const Eigen::Vector3d& levels, const FitOptions& options);
 
 // Copyable value. The map's labels are the field colors (label_of(FieldColor), names kFieldColorNames).
 class LearnedColors {

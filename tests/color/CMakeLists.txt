@@ -3,6 +3,7 @@ autocolor_test(color_test
     ycbcr_test.cpp
     gaussian_model_test.cpp
     histogram_model_test.cpp
+    histogram_blur_test.cpp
     color_model_test.cpp
     color_map_test.cpp
     color_map_serialization_test.cpp

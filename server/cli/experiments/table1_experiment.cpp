@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/color/evaluation.hpp"
@@ -81,12 +82,24 @@ Execution execute(const scenario::Scenario& scenario, std::size_t start, const p
   std::vector<learning::LearningStep> steps;
   for (const planning::PlanStep& step : plan.steps) steps.push_back({step.target, step.color});
   std::mt19937_64 rng(seed);
+  // How far the believed pose was from the truth when each step looked (the robot stands still meanwhile).
+  std::vector<std::string> pose_errors;
+  const auto record_pose_error = [&](const learning::StepOutcome& step) {
+    const world::Pose2D error = world::between(robot.true_pose(), step.believed_pose);
+    std::ostringstream text;
+    text << std::lround(std::hypot(error.x, error.y)) << " mm, " << std::lround(std::abs(world::rad_to_deg(error.theta)))
+         << " deg";
+    pose_errors.push_back(text.str());
+  };
   Execution execution{false, learning::run_learning_session(robot, scenario.field, scenario.start_poses.at(start), steps,
-                                                            tracker, {}, rng),
+                                                            tracker, {}, rng, record_pose_error),
                       0, {}};
-  for (const learning::StepOutcome& step : execution.session.steps)
+  for (std::size_t i = 0; i < execution.session.steps.size(); ++i) {
+    const learning::StepOutcome& step = execution.session.steps[i];
     (step.learned ? execution.run.learned : execution.run.unlearned)
-        .push_back(std::string(color::name_of(step.color)) + ": " + step.message);
+        .push_back(std::string(color::name_of(step.color)) + ": " + step.message +
+                   (step.learned ? " -> " + step.model + " model" : "") + " [pose error " + pose_errors.at(i) + "]");
+  }
   if (const color::ColorMap* map = execution.session.colors.map()) {
     const color::SegmentationScore score = color::evaluate_segmentation(*map, eval_frames, field_color_names());
     execution.accuracy = score.accuracy();
