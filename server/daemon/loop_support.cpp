@@ -34,11 +34,33 @@ double RateMeter::tick(Clock::time_point now) {
   return static_cast<double>(times_.size() - 1) / seconds_between(times_.front(), now);
 }
 
-void Wander::step(agent::Robot& robot, double robot_time_s) {
-  robot.set_head({0.7 * std::sin(2 * std::numbers::pi * robot_time_s / 8.0), -0.15});
+bool little_carpet_ahead(const color::LabelImage& labels, int rows, double share) {
+  const auto green = color::label_of(color::FieldColor::Green);
+  const int first_row = std::max(0, labels.rows - rows), first_col = labels.cols / 3, last_col = 2 * labels.cols / 3;
+  int carpet = 0, pixels = 0;
+  for (int row = first_row; row < labels.rows; ++row)
+    for (int col = first_col; col < last_col; ++col) {
+      carpet += labels(row, col) == green;
+      ++pixels;
+    }
+  return pixels > 0 && carpet <= share * pixels;
+}
+
+void Wander::step(agent::Robot& robot, double robot_time_s, const color::LabelImage* labels) {
+  const double pan = 0.7 * std::sin(2 * std::numbers::pi * robot_time_s / 8.0);
+  robot.set_head({pan, -0.15});
+  // The head sweeps: a view to the side at the edge turns the robot back too, which is only cautious.
+  const bool leaving_the_carpet = forward_ && labels && little_carpet_ahead(*labels, 10, 0.2);
+  if (leaving_the_carpet) {
+    robot.stop_walking();
+    robot.walk(agent::WalkCommand::relative({0, 0, std::numbers::pi}));
+    forward_ = false;
+    leg_ = 0;  // then forward again, away from the edge
+    return;
+  }
   if (robot.is_walking()) return;
-  robot.walk(agent::WalkCommand::relative(leg_ % 2 == 0 ? world::Pose2D{500, 0, 0}
-                                                         : world::Pose2D{0, 0, std::numbers::pi / 2}));
+  forward_ = leg_ % 2 == 0;
+  robot.walk(agent::WalkCommand::relative(forward_ ? world::Pose2D{500, 0, 0} : world::Pose2D{0, 0, std::numbers::pi / 2}));
   ++leg_;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/agent/robot.hpp"
+#include "core/color/ycbcr.hpp"
 #include "core/localization/particle_filter.hpp"
 #include "core/vision/objects.hpp"
 #include "core/world/field.hpp"
@@ -48,14 +49,24 @@ class RateMeter {
 };
 
 // Keeps a mobile robot looking around when it is not learning: a 0.5 m square walk and a head sweep, so the
-// camera sees every side of the field.
+// camera sees every side of the field. The open-loop square drifts; a forward leg whose view (the bottom rows
+// of the segmented frame, the floor about half a metre away) is mostly not carpet turns back instead, so the
+// robot stays on the field and out of the goals. Off the carpet, or inside a goal, the camera sees the room's
+// floor and walls or one goal face, views no session frame shows: their (r, g) histograms lie as far from a
+// learned illumination's as another lamp's (docs/daemon.md, "Relearning under a constant light").
 class Wander {
  public:
-  void step(agent::Robot& robot, double robot_time_s);
+  // `labels`: the frame segmented with the map in use, or null without one (then the walk is not steered).
+  void step(agent::Robot& robot, double robot_time_s, const color::LabelImage* labels);
 
  private:
   int leg_ = 0;
+  bool forward_ = false;  // the leg in progress walks forward
 };
+
+// Whether at most `share` of the bottom `rows` rows of `labels` (the middle third of the columns) are carpet
+// green (not white: a grey floor may pass for white, and the lines are thin).
+bool little_carpet_ahead(const color::LabelImage& labels, int rows, double share);
 
 // The loop's robot seen through a stopwatch on next_frame(), so that the capture's share of a localizing step
 // is known.

@@ -248,7 +248,8 @@ class RobotLoop::Run final : public LearningObserver {
     channels_.metrics.add_stage_time(Stage::Illumination, snapshot->stage_times.illumination_ms / 1e3);
     publish(std::move(snapshot));
 
-    if (loop_.options_.wander && description_.can_move) wander_.step(loop_.robot_, frame.time_s);
+    if (loop_.options_.wander && description_.can_move)
+      wander_.step(loop_.robot_, frame.time_s, map ? &localizer_.vision().labels() : nullptr);
     if (paced_) pacer_.wait_for(frame.time_s, loop_.stop_requested_);
   }
 

@@ -10,4 +10,4 @@ foreach(name rest bad_input protocol browser kill_restart folder_source learning
 endforeach()
 
 # The daemon's own C++ pieces.
-autocolor_test(daemon_test SOURCES illumination_writer_test.cpp learning_planner_test.cpp DEPS autocolor::daemon)
+autocolor_test(daemon_test SOURCES illumination_writer_test.cpp learning_planner_test.cpp wander_test.cpp DEPS autocolor::daemon)
