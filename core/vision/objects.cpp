@@ -78,6 +78,22 @@ constexpr double kMaxDiscFill = 0.9;
 constexpr int kSmallestRoundDiameter = 6;                  // pixels
 constexpr int kEdgeColumnsHalfWidth = 2;                   // a goal's edges are read in 5 columns about its centroid
 
+// Whether carpet (green or white) lies below `region` in at least half its columns, as for a thing on the floor;
+// up to `shadow_rows` unlabelled rows (its shadow: carpet too dark for green) may lie between them.
+bool carpet_below(const color::LabelImage& labels, const Region& region, int shadow_rows) {
+  const int below = region.max_y + 1;
+  if (below >= labels.rows) return true;  // the contact is out of view: nothing to check
+  const auto green = label_of(FieldColor::Green), white = label_of(FieldColor::White);
+  const int last = std::min(labels.rows - 1, below + shadow_rows);
+  int carpet = 0;
+  for (int x = region.min_x; x <= region.max_x; ++x) {
+    int y = below;
+    while (y < last && labels(y, x) == color::kUnknownLabel) ++y;
+    carpet += labels(y, x) == green || labels(y, x) == white;
+  }
+  return 2 * carpet >= region.width();
+}
+
 }  // namespace
 
 ObjectRecognizer::ObjectRecognizer(world::FieldStructure structure, world::CameraIntrinsics intrinsics,
@@ -152,12 +168,7 @@ bool ObjectRecognizer::stands_on_pole(const color::LabelImage& labels, const Reg
 }
 
 bool ObjectRecognizer::rests_on_carpet(const color::LabelImage& labels, const Region& region) const {
-  const int below = region.max_y + 1;
-  if (below >= intrinsics_.height) return true;  // the contact is out of view: nothing to check
-  const auto green = label_of(FieldColor::Green), white = label_of(FieldColor::White);
-  int carpet = 0;
-  for (int x = region.min_x; x <= region.max_x; ++x) carpet += labels(below, x) == green || labels(below, x) == white;
-  return 2 * carpet >= region.width();
+  return carpet_below(labels, region, 0);
 }
 
 bool ObjectRecognizer::borders_pink(std::span<const Region> regions, const Region& region) const {
@@ -331,7 +342,8 @@ void ObjectRecognizer::find_ball(std::span<const Region> regions, const color::L
                                                ball.radius_mm);
     if (!centre) continue;  // above the horizon: not a ball on the carpet
     const double distance = (*centre - camera_.position).norm();
-    if (distance > max_distance_mm_ || !rests_on_carpet(labels, region)) continue;
+    // The ball's own shadow lies right under it and no map labels it green: up to its height of it.
+    if (distance > max_distance_mm_ || !carpet_below(labels, region, region.height())) continue;
     const double expected_diameter = intrinsics_.fx() * 2 * ball.radius_mm / distance;
     const double size_fit = size_score(std::max(region.width(), region.height()), expected_diameter,
                                        options_.max_size_mismatch);

@@ -67,5 +67,25 @@ TEST(Table3, ASuddenChangeNeedsAdaptMajor) {
   EXPECT_TRUE(minor.fails == 1 || minor.time_s.mean > 2 * both.time_s.mean);
 }
 
+// Table III's slow change with both adaptations, the fluorescent source, seed 8: the ball lies on its own shadow,
+// which no map labels green; the recognizer must still find it resting on the carpet (the shadow's pixels are
+// unlabelled, the carpet beyond them green), else the robot loses the ball in most frames and, once the light
+// has dimmed, searches until the time limit (it did: 30 s, docs/results-adaptation.md).
+TEST(Table3, TheBallIsReachedUnderASlowChangeWithBothAdaptations) {
+  Table3Options options;
+  options.trials = 1;
+  options.seed = 8;
+  options.illuminants = {default_table3_illuminants()[2]};
+  options.conditions = {{LightChange::Constant, agent::AdaptMode::None}, {LightChange::Slow, agent::AdaptMode::Both}};
+  options.time_limit_s = 30;
+  const Table3Result result = run_table3_experiment(default_scenario(), options);
+  ASSERT_EQ(result.rows.size(), 2u);
+  const Table3Row& constant = result.rows[0];
+  const Table3Row& slow = result.rows[1];
+  EXPECT_EQ(constant.fails, 0);
+  EXPECT_EQ(slow.fails, 0);
+  EXPECT_LE(slow.time_s.mean, 1.3 * constant.time_s.mean);
+}
+
 }  // namespace
 }  // namespace autocolor::experiments
