@@ -14,6 +14,8 @@ if(AUTOCOLOR_SANITIZE)
   if(CMAKE_BUILD_TYPE STREQUAL "Release")
     message(FATAL_ERROR "AUTOCOLOR_SANITIZE wants a Debug or RelWithDebInfo build, not Release")
   endif()
-  target_compile_options(autocolor_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 as ASan's documentation advises: at -O0 the uninlined Eigen code runs ~200x slower than Release and the
+  # scene-rendering tests outlast their time limits; -O1 keeps line-accurate reports.
+  target_compile_options(autocolor_options INTERFACE -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(autocolor_options INTERFACE -fsanitize=address,undefined)
 endif()
