@@ -98,6 +98,10 @@ void add_table3_experiment(CLI::App& experiment) {
   command->add_option("--seed", arguments->options.seed, "Seed of the whole run")->capture_default_str();
   command->add_option("--time-limit", arguments->options.time_limit_s, "Seconds of robot time before a fail")
       ->capture_default_str();
+  command->add_option("--slow-start", arguments->options.slow_start_s, "Seconds before a slow change alone begins")
+      ->capture_default_str();
+  command->add_option("--slow-duration", arguments->options.slow_s, "Seconds a slow change alone takes")
+      ->capture_default_str();
   command->add_option("--condition", arguments->conditions,
                       "Only these rows (repeatable), e.g. slow:both; the trials' seeds stay those of the full table");
   command->add_flag("--json", arguments->json_output, "Print JSON");

@@ -23,10 +23,11 @@ const char* light_change_name(LightChange change) {
 }
 
 std::vector<Table3Illuminant> default_table3_illuminants() {
-  // Each source starts bright; its sudden change is to another source (lamps switched), its slow one a dimming.
-  return {{"tungsten 2700 K", {1400, 2700}, {550, 2750}, {700, 4000}, {1300, 4100}},
-          {"halogen 3300 K", {1400, 3300}, {550, 3350}, {600, 2400}, {1200, 2450}},
-          {"fluorescent 4000 K", {1400, 4000}, {550, 4100}, {700, 2700}, {1400, 2750}}};
+  // Each source starts bright; its sudden change is to another source (lamps switched), its slow one a dimming
+  // to the paper's dimmest light (≈ 400 lux), as in Table II.
+  return {{"tungsten 2700 K", {1400, 2700}, {400, 2750}, {700, 4000}, {1300, 4100}},
+          {"halogen 3300 K", {1400, 3300}, {400, 3350}, {600, 2400}, {1200, 2450}},
+          {"fluorescent 4000 K", {1400, 4000}, {400, 4100}, {700, 2700}, {1400, 2750}}};
 }
 
 std::vector<Table3Condition> paper_table3_conditions() {
@@ -40,6 +41,7 @@ std::string Table3Options::validation_error() const {
   if (illuminants.empty() || conditions.empty()) return "illuminants and conditions must not be empty";
   if (!(reach_mm > 0) || !(time_limit_s > 0)) return "reach_mm and time_limit_s must be > 0";
   if (!(slow_s > 0) || !(sudden_slow_s > 0)) return "slow change durations must be > 0";
+  if (!(slow_start_s >= 0)) return "the slow change must not start before 0 s";
   return adapter.validation_error();
 }
 
@@ -48,10 +50,12 @@ namespace {
 scenario::LightingSchedule schedule_of(LightChange change, const Table3Illuminant& light, const Table3Options& o) {
   switch (change) {
     case LightChange::Constant: return scenario::LightingSchedule::constant(light.start);
-    case LightChange::Slow:
-      return scenario::LightingSchedule({{0, light.start, Transition::Step},
-                                         {o.slow_start_s, light.start, Transition::Step},
-                                         {o.slow_start_s + o.slow_s, light.slow_to, Transition::Ramp}});
+    case LightChange::Slow: {
+      std::vector<LightingKeyframe> keys = {{0, light.start, Transition::Step}};
+      if (o.slow_start_s > 0) keys.push_back({o.slow_start_s, light.start, Transition::Step});
+      keys.push_back({o.slow_start_s + o.slow_s, light.slow_to, Transition::Ramp});
+      return scenario::LightingSchedule(keys);
+    }
     case LightChange::Sudden:
       return scenario::LightingSchedule(
           {{0, light.start, Transition::Step}, {o.sudden_at_s, light.sudden, Transition::Step}});

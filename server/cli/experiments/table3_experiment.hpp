@@ -18,7 +18,7 @@ enum class LightChange { Constant, Slow, Sudden, SuddenThenSlow };
 const char* light_change_name(LightChange change);
 
 // One source: the robot starts under `start`; a sudden change jumps to `sudden`; a slow one dims `start` to
-// `slow_to` (or, after a sudden change, `sudden` to `sudden_slow_to`).
+// `slow_to` and stays there (or, after a sudden change, `sudden` to `sudden_slow_to`).
 struct Table3Illuminant {
   std::string name;
   scenario::Lighting start, slow_to, sudden, sudden_slow_to;
@@ -43,7 +43,7 @@ struct Table3Options {
   double reach_mm = 300;                 // reached: the body centre this close to the ball (ground truth)
   double time_limit_s = 60;              // not reached by then: a fail
   double sudden_at_s = 1.0;              // as the robot starts walking towards the seen ball
-  double slow_start_s = 1.0, slow_s = 8; // a slow change alone
+  double slow_start_s = 0, slow_s = 5;   // a slow change alone: while the robot walks (the paper's 5 s)
   double sudden_slow_after_s = 3, sudden_slow_s = 5;  // the slow change after a sudden one (the paper's 3 s, 5 s)
   FindObjectOptions find;
   agent::IlluminationAdapterOptions adapter;  // mode set per condition
