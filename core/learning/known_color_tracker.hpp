@@ -16,7 +16,14 @@
 namespace autocolor::learning {
 
 struct KnownColorTrackerOptions {
-  localization::ParticleFilterOptions filter;
+  // No random resets: the session starts at a known pose and only tracks it. Augmented MCL's resets (for a
+  // kidnapped robot) drew particles from sightings made with half-learned colors and took the estimate up to
+  // 4.8 m and 117° off in the Table I runs (docs/results-table1.md).
+  localization::ParticleFilterOptions filter = [] {
+    localization::ParticleFilterOptions tracking;
+    tracking.max_reset_share = 0;
+    return tracking;
+  }();
   vision::RecognitionOptions recognition;
   world::HeadGeometry head_geometry;
   Eigen::Vector3d start_sd{20, 20, world::deg_to_rad(2)};  // (mm, mm, rad) around the known start pose

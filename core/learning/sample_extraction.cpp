@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -254,14 +255,24 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
     cv::Mat1b allowed;
     cv::LUT(context.classified, allowed_label, allowed);
     const int before = cv::countNonZero(region);
+    const cv::Mat1b unmasked = region.clone();
     cv::bitwise_and(region, allowed, region);
     // A region the map finds mostly in other known colors was put on them by a wrong pose or registration.
     if (before > 0 && cv::countNonZero(region) < options.min_unknown_share * before) {
       result.rejection = Rejection::TooSpread;
       std::ostringstream message;
       message << name << (result.anchored ? " (anchored)" : result.view_registered ? " (registered)" : "") << ": "
-              << before - cv::countNonZero(region) << " of " << before
-              << " pixels are other known colors: the region is misplaced";
+              << before - cv::countNonZero(region) << " of " << before << " pixels are other known colors (";
+      const char* separator = "";
+      for (std::size_t c = 0; c < color::kFieldColorCount; ++c) {
+        if (!context.known[c] || c == color::label_of(context.color)) continue;
+        cv::Mat1b of_color;
+        cv::compare(context.classified, *context.known[c], of_color, cv::CMP_EQ);
+        cv::bitwise_and(of_color, unmasked, of_color);
+        if (const int pixels = cv::countNonZero(of_color); pixels > 0)
+          message << std::exchange(separator, ", ") << color::kFieldColorNames[c] << " " << pixels;
+      }
+      message << "): the region is misplaced";
       result.message = message.str();
       result.mask = region;
       return result;
