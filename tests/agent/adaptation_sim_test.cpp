@@ -87,5 +87,31 @@ TEST(Table3, TheBallIsReachedUnderASlowChangeWithBothAdaptations) {
   EXPECT_LE(slow.time_s.mean, 1.3 * constant.time_s.mean);
 }
 
+// Table III's slow change (1400 -> 400 lux over the first 5 s, while the robot walks), the fluorescent source,
+// seed 9: with Adapt_major alone the start map loses the ball as the light dims and the robot searches until the
+// time limit; with both adaptations it reaches the ball as fast as under a constant light. Detect_major flags
+// the dimming in neither (no switch, no new light): only Adapt_minor can follow it.
+TEST(Table3, ASlowChangeNeedsAdaptMinor) {
+  Table3Options options;
+  options.trials = 1;
+  options.seed = 9;
+  options.illuminants = {default_table3_illuminants()[2]};
+  options.conditions = {{LightChange::Constant, agent::AdaptMode::None},
+                        {LightChange::Slow, agent::AdaptMode::Major},
+                        {LightChange::Slow, agent::AdaptMode::Both}};
+  options.time_limit_s = 30;
+  const Table3Result result = run_table3_experiment(default_scenario(), options);
+  ASSERT_EQ(result.rows.size(), 3u);
+  const Table3Row& constant = result.rows[0];
+  const Table3Row& major = result.rows[1];
+  const Table3Row& both = result.rows[2];
+  EXPECT_EQ(constant.fails, 0);
+  EXPECT_EQ(major.fails, 1);
+  EXPECT_EQ(both.fails, 0);
+  EXPECT_LE(both.time_s.mean, 1.3 * constant.time_s.mean);
+  EXPECT_GT(both.minor_updates, 0);
+  for (const Table3Row* slow : {&major, &both}) EXPECT_EQ(slow->switches + slow->new_illuminations, 0);
+}
+
 }  // namespace
 }  // namespace autocolor::experiments
