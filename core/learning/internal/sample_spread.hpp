@@ -16,8 +16,11 @@ struct RobustSpread {
   double outlier_share = 0;
 };
 
-// An outlier lies more than `outlier_sds` robust sds from the median in Cb or Cr, or more than twice that in Y
-// (shading spreads brightness across one surface far more than chroma).
-RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sds);
+// A sample's offset from the median splits into a part along the shading line (from black (0, 128, 128)
+// through the median: one surface lit more or less, e.g. a goal's front and side faces, moves only along it)
+// and the rest. An outlier lies more than `outlier_sds` robust sds of that rest from it in any channel, or
+// along the line farther than both twice that many robust sds and `shading_share` of the median's distance
+// from black (a face that much darker or brighter is the same surface).
+RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sds, double shading_share);
 
 }  // namespace autocolor::learning::internal
