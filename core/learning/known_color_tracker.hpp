@@ -16,9 +16,9 @@
 namespace autocolor::learning {
 
 struct KnownColorTrackerOptions {
-  // No random resets: the session starts at a known pose and only tracks it. Augmented MCL's resets (for a
-  // kidnapped robot) drew particles from sightings made with half-learned colors and took the estimate up to
-  // 4.8 m and 117° off in the Table I runs (docs/results-table1.md).
+  // No random resets: the session starts at a known pose and only tracks it. With Augmented MCL's resets (meant
+  // for a kidnapped robot) the estimate was up to 4.8 m and 117° off at a look in the Table I runs; without them
+  // at most 0.42 m and 8° (docs/results-table1.md).
   localization::ParticleFilterOptions filter = [] {
     localization::ParticleFilterOptions tracking;
     tracking.max_reset_share = 0;
