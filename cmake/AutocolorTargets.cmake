@@ -16,5 +16,8 @@ function(autocolor_test name)
   add_executable(${name} ${ARG_SOURCES})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   target_link_libraries(${name} PRIVATE autocolor::options autocolor::test_support ${ARG_DEPS} GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # Under LeakSanitizer OpenCV's gphoto2 capture backend is switched off: probing for USB cameras leaks inside
+  # libgphoto2 (not ours) whenever a VideoCapture opens a file.
+  set(sanitizer_environment $<$<BOOL:${AUTOCOLOR_SANITIZE}>:OPENCV_VIDEOIO_PRIORITY_GPHOTO2=0>)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${sanitizer_environment}")
 endfunction()
