@@ -295,7 +295,12 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
     return result;
   }
 
-  internal::RobustSpread spread = internal::robust_spread(samples, options.outlier_sds, options.max_shading_share);
+  // A goal is a box: the faces it shows are lit differently. Carpet and lines are flat, and a cylinder's shading
+  // is one continuous spread, which the robust sds already measure.
+  const bool box_faces = surface.kind == SurfaceKind::ObjectPart &&
+                         context.field.objects.at(static_cast<std::size_t>(surface.object)).kind == world::ObjectKind::Goal;
+  const double shading_share = box_faces ? options.max_shading_share : 0.0;
+  internal::RobustSpread spread = internal::robust_spread(samples, options.outlier_sds, shading_share);
   const double chroma_sd = std::max(spread.sd[1], spread.sd[2]);
   if (chroma_sd > options.max_chroma_sd || spread.outlier_share > options.max_outlier_share) {
     result.rejection = Rejection::TooSpread;

@@ -56,8 +56,9 @@ struct ExtractionOptions {
   double max_occluded_share = 0.35;  // of an object part's own silhouette hidden by others: Occluded
   double max_chroma_sd = 24;       // robust (MAD) standard deviation of Cb or Cr, levels: TooSpread above
   double outlier_sds = 4;          // samples this many robust sds from the median are dropped as outliers
-  // ...but along the shading line (from black through the median) a sample is the same surface up to this share
-  // of the median's distance from black: a goal's side face, lit less than its front, was 26-34% "outliers".
+  // ...but along the shading line (from black through the median) a sample of a goal is the same surface up to
+  // this share of the median's distance from black: a box's faces are lit differently (a far goal's pixels were
+  // 26-34% "outliers" per channel). Not for carpet, lines and cylinders (one continuous shading).
   double max_shading_share = 0.4;
   double max_outlier_share = 0.25;  // more outliers than this share: TooSpread
   // Of the region after the margin, at least this share must not be other known colors, else TooSpread: the
