@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "core/agent/localizing_robot.hpp"
-#include "core/learning/localizing_tracker.hpp"
+#include "core/learning/known_color_tracker.hpp"
 #include "core/learning/structure_plan.hpp"
 #include "core/planning/path_evaluation.hpp"
 #include "core/planning/sequence_search.hpp"
@@ -64,9 +64,12 @@ class SessionLearner final : public agent::IlluminationLearner {
   std::optional<agent::KnownIllumination> learn_new_illumination(double time_s, std::size_t index) override {
     ++calls;
     const std::vector<learning::LearningStep> plan = plan_from(localizer_.believed_pose());
-    learning::LocalizingTracker tracker(localizer_, rng_);
+    // The session tracks its pose with the lines and landmarks of what it has learned so far (as Table I's do);
+    // the robot's localizer, which saw none of its frames, then restarts where the session ended.
+    learning::KnownColorTracker tracker(localizer_.robot(), field_, rng_);
     const learning::SessionResult result = learning::run_learning_session(
         localizer_.robot(), field_, localizer_.believed_pose(), plan, tracker, options_, rng_);
+    localizer_.start_at(result.believed_pose, rng_);
     learn_s = localizer_.robot().now() - time_s;
     if (!result.colors.map() || result.illumination_histograms.size() < illumination::IlluminationModel::kMinHistograms) {
       message = "the session learned no map or too few histograms";
