@@ -45,6 +45,10 @@ class KnownColorTracker final : public PoseTracker {
   world::Pose2D pose() const override { return estimate_.mean; }
   // The larger position sd of the filter's covariance (its major axis) and its heading sd, floored.
   PoseUncertainty uncertainty() const override;
+  // What the last frame showed under the known colors (labels, objects, line points); stale when nothing was known.
+  const vision::VisionPipeline& vision() const { return vision_; }
+  const localization::ParticleFilter& filter() const { return filter_; }
+  const localization::PoseEstimate& estimate() const { return estimate_; }
 
  private:
   agent::Robot& robot_;

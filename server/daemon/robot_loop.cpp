@@ -155,14 +155,15 @@ class RobotLoop::Run final : public LearningObserver {
     if (ticket_) ticket_->report(0.5 / static_cast<double>(total_steps), "planned: " + plan.method);
   }
 
-  bool on_frame(const agent::CameraFrame& frame, const color::ColorMap* known) override {
+  bool on_frame(const agent::CameraFrame& frame, const color::ColorMap* known,
+                const learning::KnownColorTracker& session) override {
     apply_commands(true);
     if (known && (learning_map_dirty_ || !published_map_)) {
       published_map_ = std::make_shared<const color::ColorMap>(*known);
       learning_map_dirty_ = false;
     }
-    auto snapshot = frame_snapshot(frame, known ? &localizer_.vision().labels() : nullptr,
-                                   known ? &localizer_.vision().objects() : nullptr);
+    auto snapshot = frame_snapshot(frame, known ? &session.vision().labels() : nullptr,
+                                   known ? &session.vision().objects() : nullptr, session.estimate(), session.filter());
     snapshot->color_map = known ? published_map_ : nullptr;
     snapshot->color_map_origin = learning_origin_ + format(": %zu steps done", learning_steps_done_);
     snapshot->current_illumination_id.clear();
@@ -222,7 +223,8 @@ class RobotLoop::Run final : public LearningObserver {
     }
     const auto step_end = Clock::now();
     const agent::CameraFrame frame = step->frame;  // shares the pixels; the step's buffers change if a session runs
-    auto snapshot = frame_snapshot(frame, map ? &localizer_.vision().labels() : nullptr, step->objects);
+    auto snapshot = frame_snapshot(frame, map ? &localizer_.vision().labels() : nullptr, step->objects,
+                                   localizer_.estimate(), localizer_.filter());
     snapshot->stage_times.capture_ms = 1e3 * timed_robot_.last_capture_s();
     snapshot->stage_times.vision_localization_ms =
         1e3 * seconds_between(step_start, step_end) - snapshot->stage_times.capture_ms;
@@ -281,8 +283,11 @@ class RobotLoop::Run final : public LearningObserver {
     log(EventLevel::Info, "loop", "loop stopped");
   }
 
+  // `estimate` and `filter`: whichever localizer saw the frame (the loop's, or a learning session's).
   std::shared_ptr<Snapshot> frame_snapshot(const agent::CameraFrame& frame, const color::LabelImage* labels,
-                                           const vision::FrameObjects* objects) {
+                                           const vision::FrameObjects* objects,
+                                           const localization::PoseEstimate& estimate,
+                                           const localization::ParticleFilter& filter) {
     auto snapshot = std::make_shared<Snapshot>();
     snapshot->robot_time_s = frame.time_s;
     snapshot->state = LoopState::Running;
@@ -290,8 +295,8 @@ class RobotLoop::Run final : public LearningObserver {
     snapshot->frame = frame.image.clone();
     if (labels) snapshot->labels = labels->clone();
     if (objects) copy_detections(*objects, localizer_.structure(), snapshot->detections);
-    snapshot->pose_estimate = localizer_.estimate();
-    copy_particles(localizer_.filter(), loop_.options_.max_streamed_particles, snapshot->particles);
+    snapshot->pose_estimate = estimate;
+    copy_particles(filter, loop_.options_.max_streamed_particles, snapshot->particles);
     snapshot->planned_path = planned_path_;
     if (adapter_ && slots_[adapter_->current()].root)
       snapshot->current_illumination_id = std::to_string(*slots_[adapter_->current()].root);

@@ -3,22 +3,22 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "core/learning/localizing_tracker.hpp"
 
 namespace autocolor::daemon {
 namespace {
 
-// The loop's pose tracker with the loop watching each frame: it streams it, applies lighting commands, keeps
-// the pace, and may stop the session (the daemon is stopping).
+// The session's pose tracker (lines and the known colors' landmarks, as Table I's sessions) with the loop
+// watching each frame: it streams it, applies lighting commands, keeps the pace, and may stop the session (the
+// daemon is stopping).
 class ObservedTracker final : public learning::PoseTracker {
  public:
   ObservedTracker(agent::LocalizingRobot& localizer, std::mt19937_64& rng, LearningObserver& observer)
-      : tracker_(localizer, rng), observer_(observer) {}
+      : tracker_(localizer.robot(), localizer.structure(), rng), observer_(observer) {}
 
   void start_at(const world::Pose2D& start) override { tracker_.start_at(start); }
   std::optional<agent::CameraFrame> next_frame(const color::ColorMap* known) override {
     auto frame = tracker_.next_frame(known);
-    if (frame && !observer_.on_frame(*frame, known)) {
+    if (frame && !observer_.on_frame(*frame, known, tracker_)) {
       stopped = true;
       return std::nullopt;  // the session ends as if the camera had
     }
@@ -31,7 +31,7 @@ class ObservedTracker final : public learning::PoseTracker {
   bool stopped = false;
 
  private:
-  learning::LocalizingTracker tracker_;
+  learning::KnownColorTracker tracker_;
   LearningObserver& observer_;
 };
 
@@ -92,12 +92,14 @@ std::optional<agent::KnownIllumination> SessionLearner::learn(const std::string&
                                             });
   } catch (const std::exception& error) {
     robot.stop_walking();
+    localizer_.start_at(tracker.pose(), rng_);  // the localizer saw none of the session's frames
     last_ended_s_ = robot.now();
     summary_.message = tracker.stopped ? "the session was stopped (the daemon is stopping)"
                                        : std::string("the session failed: ") + error.what();
     return std::nullopt;
   }
   robot.stop_walking();
+  localizer_.start_at(tracker.pose(), rng_);
   last_ended_s_ = robot.now();
   summary_.robot_seconds = result.robot_seconds;
   summary_.message = describe(result);

@@ -10,6 +10,7 @@
 
 #include "core/agent/illumination_adapter.hpp"
 #include "core/agent/localizing_robot.hpp"
+#include "core/learning/known_color_tracker.hpp"
 #include "core/learning/learning_session.hpp"
 #include "server/daemon/learning_planner.hpp"
 
@@ -22,9 +23,10 @@ class LearningObserver {
   // The name the next learned illumination gets (`index`: the adapter's number for it).
   virtual std::string name_for_new_illumination(std::size_t index) = 0;
   virtual void on_plan(const LearningPlan& plan, const world::Pose2D& start, std::size_t total_steps) = 0;
-  // After each frame the session took (the localizing robot's last step; `known` segmented it, nullptr: nothing
-  // known yet). False stops the session.
-  virtual bool on_frame(const agent::CameraFrame& frame, const color::ColorMap* known) = 0;
+  // After each frame the session took; `session` holds what `known` made of it (nullptr: nothing known yet)
+  // and the session's pose. False stops the session.
+  virtual bool on_frame(const agent::CameraFrame& frame, const color::ColorMap* known,
+                        const learning::KnownColorTracker& session) = 0;
   virtual void on_step(const learning::StepOutcome& outcome, std::size_t total_steps) = 0;
 };
 
