@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-
 namespace autocolor::daemon {
 namespace {
 
@@ -15,7 +14,10 @@ class ObservedTracker final : public learning::PoseTracker {
   ObservedTracker(agent::LocalizingRobot& localizer, std::mt19937_64& rng, LearningObserver& observer)
       : tracker_(localizer.robot(), localizer.structure(), rng), observer_(observer) {}
 
-  void start_at(const world::Pose2D& start) override { tracker_.start_at(start); }
+  void start_at(const world::Pose2D& start) override {
+    tracker_.start_at(start);
+    started = true;
+  }
   std::optional<agent::CameraFrame> next_frame(const color::ColorMap* known) override {
     auto frame = tracker_.next_frame(known);
     if (frame && !observer_.on_frame(*frame, known, tracker_)) {
@@ -28,7 +30,7 @@ class ObservedTracker final : public learning::PoseTracker {
   world::Pose2D pose() const override { return tracker_.pose(); }
   learning::PoseUncertainty uncertainty() const override { return tracker_.uncertainty(); }
 
-  bool stopped = false;
+  bool started = false, stopped = false;
 
  private:
   learning::KnownColorTracker tracker_;
@@ -92,14 +94,14 @@ std::optional<agent::KnownIllumination> SessionLearner::learn(const std::string&
                                             });
   } catch (const std::exception& error) {
     robot.stop_walking();
-    localizer_.start_at(tracker.pose(), rng_);  // the localizer saw none of the session's frames
+    if (tracker.started) localizer_.start_at(tracker.pose(), rng_);  // the localizer saw none of its frames
     last_ended_s_ = robot.now();
     summary_.message = tracker.stopped ? "the session was stopped (the daemon is stopping)"
                                        : std::string("the session failed: ") + error.what();
     return std::nullopt;
   }
   robot.stop_walking();
-  localizer_.start_at(tracker.pose(), rng_);
+  localizer_.start_at(tracker.pose(), rng_);  // the localizer saw none of the session's frames
   last_ended_s_ = robot.now();
   summary_.robot_seconds = result.robot_seconds;
   summary_.message = describe(result);
