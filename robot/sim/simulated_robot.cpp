@@ -18,6 +18,7 @@ SimulatedRobot::SimulatedRobot(scenario::Scenario scenario, const SimulatedRobot
                                                 : throw std::invalid_argument("frame rate must be > 0")),
       simulator_(scenario_, options.sensor),
       motion_(start_pose(scenario_, options.start_pose_index), options.initial_head, options.gait),
+      lighting_(scenario_.lighting),
       motion_rng_(options.seed.value_or(scenario_.seed)),
       noise_rng_(options.seed.value_or(scenario_.seed) + 1) {}
 
@@ -34,7 +35,7 @@ std::optional<agent::CameraFrame> SimulatedRobot::next_frame() {
   truth_.head = motion_.head();
   truth_.jitter = motion_.jitter();
   truth_.camera = world::camera_pose(truth_.body, truth_.head, truth_.jitter);
-  truth_.lighting = scenario_.lighting.at(time_s_);
+  truth_.lighting = lighting_.at(time_s_);
   simulator_.render(truth_.camera, truth_.lighting, noise_rng_, frame_);
   frame_.labels.copyTo(truth_.labels);
   frame_.object_ids.copyTo(truth_.object_ids);

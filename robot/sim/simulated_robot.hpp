@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <utility>
 
 #include "core/agent/robot.hpp"
 #include "robot/scenario/scenario.hpp"
@@ -35,7 +36,8 @@ struct FrameTruth {
 
 // Randomness: the motion and the sensor noise each have their own std::mt19937_64, seeded from the seed
 // (seed and seed + 1), so the same scenario, seed and commands give the same frames byte for byte.
-class SimulatedRobot final : public agent::Robot {
+// Not final: the daemon's simulated source adds lighting control and ground-truth access on top.
+class SimulatedRobot : public agent::Robot {
  public:
   // Throws std::invalid_argument when the start pose index is out of range or the frame rate is not positive.
   explicit SimulatedRobot(scenario::Scenario scenario, const SimulatedRobotOptions& options = {});
@@ -53,11 +55,16 @@ class SimulatedRobot final : public agent::Robot {
   const scenario::Scenario& scenario() const { return scenario_; }
   world::Pose2D true_pose() const { return motion_.true_pose(); }
 
+  // The light over time (robot time); the scenario's schedule until replaced.
+  const scenario::LightingSchedule& lighting_schedule() const { return lighting_; }
+  void set_lighting_schedule(scenario::LightingSchedule schedule) { lighting_ = std::move(schedule); }
+
  private:
   scenario::Scenario scenario_;
   double frame_period_s_;
   FrameSimulator simulator_;
   LeggedMotion motion_;
+  scenario::LightingSchedule lighting_;
   std::mt19937_64 motion_rng_, noise_rng_;
   double time_s_ = 0;
   std::uint64_t frames_ = 0;
