@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/agent/robot.hpp"
+#include "robot/sources/immobile_robot.hpp"
 
 namespace autocolor::sources {
 
@@ -19,7 +19,7 @@ class SourceError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-class FolderSource final : public agent::Robot {
+class FolderSource final : public ImmobileRobot {
  public:
   // Throws SourceError when the folder holds no PNG frames or its meta.json is malformed.
   explicit FolderSource(const std::filesystem::path& folder, std::optional<world::Pose2D> known_pose = std::nullopt,
@@ -29,11 +29,6 @@ class FolderSource final : public agent::Robot {
   double now() const override { return time_s_; }
   // Frames come out at 1/fps intervals of robot time; nothing after the last. Frames of another size are resized.
   std::optional<agent::CameraFrame> next_frame() override;
-  world::Pose2D take_odometry() override { return {}; }
-  void walk(const agent::WalkCommand&) override {}
-  void stop_walking() override {}
-  bool is_walking() const override { return false; }
-  void set_head(const world::HeadAngles&) override {}
 
   std::size_t frame_count() const { return paths_.size(); }
 

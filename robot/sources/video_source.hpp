@@ -7,12 +7,12 @@
 
 #include <opencv2/videoio.hpp>
 
-#include "core/agent/robot.hpp"
 #include "robot/sources/folder_source.hpp"
+#include "robot/sources/immobile_robot.hpp"
 
 namespace autocolor::sources {
 
-class VideoSource final : public agent::Robot {
+class VideoSource final : public ImmobileRobot {
  public:
   // `location`: all digits → a device index; anything else → a file, pattern or URL.
   // Throws SourceError when it cannot be opened.
@@ -24,11 +24,6 @@ class VideoSource final : public agent::Robot {
   // Time: the capture's position in ms when it reports one, else frame count / fps (30 when unknown). Nothing
   // once the file or stream ends.
   std::optional<agent::CameraFrame> next_frame() override;
-  world::Pose2D take_odometry() override { return {}; }
-  void walk(const agent::WalkCommand&) override {}
-  void stop_walking() override {}
-  bool is_walking() const override { return false; }
-  void set_head(const world::HeadAngles&) override {}
 
  private:
   cv::VideoCapture capture_;
