@@ -6,6 +6,28 @@
 
 namespace autocolor::agent {
 
+namespace {
+// One frame with the head following the scan, counted and passed to `on_frame`; null (and the outcome
+// SourceEnded) when the source has no more frames.
+const LocalizedFrame* look(LocalizingRobot& robot, const HeadScan& scan, const color::ColorMap* map,
+                           std::mt19937_64& rng, const FrameCallback& on_frame, WalkResult& result) {
+  robot.robot().set_head(scan.at(robot.robot().now()));
+  const LocalizedFrame* step = robot.step(map, rng);
+  if (!step) {
+    result.outcome = WalkOutcome::SourceEnded;
+    return nullptr;
+  }
+  ++result.frames;
+  if (on_frame) on_frame(*step);
+  return step;
+}
+
+void record_end(LocalizingRobot& robot, WalkResult& result) {
+  result.finished_s = robot.robot().now();
+  result.believed_pose = robot.believed_pose();
+}
+}  // namespace
+
 std::string NavigationOptions::validation_error() const {
   if (!(scan.period_s > 0)) return "scan.period_s must be > 0";
   if (!(replan_period_s > 0)) return "replan_period_s must be > 0";
@@ -23,14 +45,8 @@ WalkResult walk_to(LocalizingRobot& robot, const world::Pose2D& target, const co
   result.started_s = legs.now();
   double planned_s = -std::numeric_limits<double>::infinity();
   for (;;) {
-    legs.set_head(options.scan.at(legs.now()));
-    const LocalizedFrame* step = robot.step(map, rng);
-    if (!step) {
-      result.outcome = WalkOutcome::SourceEnded;
-      break;
-    }
-    ++result.frames;
-    if (on_frame) on_frame(*step);
+    const LocalizedFrame* step = look(robot, options.scan, map, rng, on_frame, result);
+    if (!step) break;
     const double now = step->frame.time_s;
     const world::Pose2D remaining = world::between(target, step->estimate.mean);
     const bool close = std::hypot(remaining.x, remaining.y) <= options.arrival_distance_mm &&
@@ -52,8 +68,7 @@ WalkResult walk_to(LocalizingRobot& robot, const world::Pose2D& target, const co
       ++result.plans;
     }
   }
-  result.finished_s = legs.now();
-  result.believed_pose = robot.believed_pose();
+  record_end(robot, result);
   return result;
 }
 
@@ -64,18 +79,9 @@ WalkResult stand_and_scan(LocalizingRobot& robot, double duration_s, const color
   legs.stop_walking();
   WalkResult result;
   result.started_s = legs.now();
-  while (legs.now() - result.started_s < duration_s) {
-    legs.set_head(scan.at(legs.now()));
-    const LocalizedFrame* step = robot.step(map, rng);
-    if (!step) {
-      result.outcome = WalkOutcome::SourceEnded;
-      break;
-    }
-    ++result.frames;
-    if (on_frame) on_frame(*step);
-  }
-  result.finished_s = legs.now();
-  result.believed_pose = robot.believed_pose();
+  while (legs.now() - result.started_s < duration_s)
+    if (!look(robot, scan, map, rng, on_frame, result)) break;
+  record_end(robot, result);
   return result;
 }
 
