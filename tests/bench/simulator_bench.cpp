@@ -1,4 +1,5 @@
 // The simulated ERS-7's frame: scene → surfaces (with ground truth) → sensor → YCbCr, 208 × 160 on one core.
+#include <functional>
 #include <random>
 #include <string>
 
@@ -27,6 +28,10 @@ std::vector<world::CameraPose> camera_poses() {
   return poses;
 }
 
+void count_frame_rate(benchmark::State& state) {
+  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 // The whole frame: image plus labels and object ids.
 void BM_SimulatedFrameWithGroundTruth(benchmark::State& state) {
   sim::FrameSimulator simulator(default_scenario());
@@ -38,37 +43,32 @@ void BM_SimulatedFrameWithGroundTruth(benchmark::State& state) {
     simulator.render(poses[i++ % poses.size()], {1000, 3500}, rng, frame);
     benchmark::DoNotOptimize(frame.image.data);
   }
-  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  count_frame_rate(state);
 }
 BENCHMARK(BM_SimulatedFrameWithGroundTruth);
 
-// The geometry alone (surfaces, labels and ids come from it), fast path vs. the brute-force baseline.
-void BM_SurfacesCulledAndIndexed(benchmark::State& state) {
+// Renders the surfaces of one random pose after another with `render`, a member of sim::SceneRenderer.
+template <typename Render>
+void render_surfaces(benchmark::State& state, Render render) {
   const sim::Scene scene(default_scenario());
   sim::SceneRenderer renderer(scene, {});
   const auto poses = camera_poses();
   sim::SurfaceImage surfaces;
   std::size_t i = 0;
   for (auto _ : state) {
-    renderer.render(poses[i++ % poses.size()], surfaces);
+    std::invoke(render, renderer, poses[i++ % poses.size()], surfaces);
     benchmark::DoNotOptimize(surfaces.material.data);
   }
-  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  count_frame_rate(state);
 }
+
+// The geometry alone (surfaces, labels and ids come from it), fast path vs. the brute-force baseline.
+void BM_SurfacesCulledAndIndexed(benchmark::State& state) { render_surfaces(state, &sim::SceneRenderer::render); }
 BENCHMARK(BM_SurfacesCulledAndIndexed);
 
 // Baseline: every pixel against every primitive, lines by world::FieldStructure::on_line.
 void BM_SurfacesBruteForceBaseline(benchmark::State& state) {
-  const sim::Scene scene(default_scenario());
-  sim::SceneRenderer renderer(scene, {});
-  const auto poses = camera_poses();
-  sim::SurfaceImage surfaces;
-  std::size_t i = 0;
-  for (auto _ : state) {
-    renderer.render_brute_force(poses[i++ % poses.size()], surfaces);
-    benchmark::DoNotOptimize(surfaces.material.data);
-  }
-  state.counters["frames/s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  render_surfaces(state, &sim::SceneRenderer::render_brute_force);
 }
 BENCHMARK(BM_SurfacesBruteForceBaseline);
 
