@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/vision/object_ranging.hpp"
+#include "tests/support/detection_scoring.hpp"
 #include "tests/support/label_scene.hpp"
 
 namespace autocolor::vision {
@@ -15,33 +16,9 @@ using color::FieldColor;
 
 const world::CameraIntrinsics kErs7;
 
-// Ground truth of one object in a rendered scene: its visible pixels per colored band.
-struct Visibility {
-  std::array<int, 2> band_pixels{};
-  bool clipped = false;
-};
-
-std::vector<Visibility> visibility_of(const world::FieldStructure& field, const test::LabelScene& scene) {
-  std::vector<Visibility> visible(field.objects.size());
-  for (int v = 0; v < scene.labels.rows; ++v)
-    for (int u = 0; u < scene.labels.cols; ++u) {
-      const int object = scene.object_index(v, u);
-      if (object < 0) continue;
-      const auto& bands = field.objects[static_cast<std::size_t>(object)].bands;
-      for (std::size_t b = 0; b < bands.size() && b < 2; ++b)
-        if (scene.labels(v, u) == color::label_of(bands[b].color)) ++visible[static_cast<std::size_t>(object)].band_pixels[b];
-      if (u == 0 || v == 0 || u == scene.labels.cols - 1 || v == scene.labels.rows - 1)
-        visible[static_cast<std::size_t>(object)].clipped = true;
-    }
-  return visible;
-}
-
-// An object the recognizer must find: enough of every colored band in view.
-bool detectable(const world::FieldObject& object, const Visibility& visibility) {
-  const int needed = object.kind == world::ObjectKind::Goal ? 60 : 12;
-  for (std::size_t b = 0; b < object.bands.size() && b < 2; ++b)
-    if (visibility.band_pixels[b] < needed) return false;
-  return true;
+// Per object: its visible pixels per colored band in a rendered scene.
+std::vector<test::Visibility> visibility_of(const world::FieldStructure& field, const test::LabelScene& scene) {
+  return test::visibility_of(field, scene.labels, [&scene](int v, int u) { return int{scene.object_index(v, u)}; });
 }
 
 // Segmentation noise: a share of pixels gets a random label or none.
@@ -52,13 +29,10 @@ void add_label_noise(color::LabelImage& labels, double share, std::mt19937_64& r
     if (unit(rng) < share) pixel = static_cast<std::uint8_t>(unit(rng) < 0.5 ? color::kUnknownLabel : label(rng));
 }
 
-struct KindStats {
-  int detectable = 0, found = 0, detections = 0, false_detections = 0;
+struct KindStats : test::DetectionCounts {
   double max_range_error_over_tolerance = 0, max_bearing_error_over_tolerance = 0;
   double sum_abs_range_error_ratio = 0, sum_abs_bearing_error_deg = 0;
   int measured = 0;
-  double precision() const { return detections ? 1.0 - static_cast<double>(false_detections) / detections : 1.0; }
-  double recall() const { return detectable ? static_cast<double>(found) / detectable : 1.0; }
 };
 
 // Range tolerance: two rows of error in the object's image height (each edge ±½ row, a shared band boundary,
@@ -98,24 +72,14 @@ std::map<world::ObjectKind, KindStats> run_scenes(int scene_count, double noise_
     const world::Pose2D pose{x(rng), y(rng), heading(rng)};
     const world::HeadAngles head{pan(rng), tilt(rng)};
     test::LabelScene scene = test::render_label_scene(field, kErs7, world::camera_pose(pose, head));
-    const std::vector<Visibility> visible = visibility_of(field, scene);
+    const std::vector<test::Visibility> visible = visibility_of(field, scene);
     add_label_noise(scene.labels, noise_share, rng);
     extractor.extract(scene.labels);
     recognizer.recognize(extractor, scene.labels, head, objects);
-    std::vector<bool> found(field.objects.size(), false);
-    for (const Detection& detection : objects.detections) {
-      const auto index = static_cast<std::size_t>(detection.object_index);
-      const world::FieldObject& object = field.objects[index];
-      KindStats& kind = stats[object.kind];
-      ++kind.detections;
-      EXPECT_EQ(detection.kind, object.kind);
-      const bool any_visible = visible[index].band_pixels[0] + visible[index].band_pixels[1] > 0;
-      if (!any_visible || found[index]) {
-        ++kind.false_detections;
-        continue;
-      }
-      found[index] = true;
-      if (detection.clipped || visible[index].clipped) continue;  // range of a clipped object is a lower bound
+    for (const Detection& detection : objects.detections)
+      EXPECT_EQ(detection.kind, field.objects[static_cast<std::size_t>(detection.object_index)].kind);
+    test::score_detections(field, objects.detections, visible, stats, test::shows_every_band,
+                           [&pose](const Detection& detection, const world::FieldObject& object, KindStats& kind) {
       const world::RangeBearing truth = world::range_bearing(pose, object.position);
       const double range_error = std::abs(detection.measurement.range - truth.range);
       const double bearing_error = std::abs(world::normalize_angle(detection.measurement.bearing - truth.bearing));
@@ -126,13 +90,7 @@ std::map<world::ObjectKind, KindStats> run_scenes(int scene_count, double noise_
       kind.sum_abs_range_error_ratio += range_error / truth.range;
       kind.sum_abs_bearing_error_deg += world::rad_to_deg(bearing_error);
       ++kind.measured;
-    }
-    for (std::size_t i = 0; i < field.objects.size(); ++i) {
-      if (!detectable(field.objects[i], visible[i])) continue;
-      KindStats& kind = stats[field.objects[i].kind];
-      ++kind.detectable;
-      kind.found += found[i];
-    }
+    });
   }
   return stats;
 }
@@ -246,7 +204,7 @@ TEST(ObjectRecognizer, ClutterOffTheFieldAndSpeckleOnItDoNotBecomeObjects) {
     const world::Pose2D pose{x(rng), y(rng), heading(rng)};
     const world::HeadAngles head{0, 0};
     test::LabelScene scene = test::render_label_scene(field, kErs7, world::camera_pose(pose, head));
-    const std::vector<Visibility> visible = visibility_of(field, scene);
+    const std::vector<test::Visibility> visible = visibility_of(field, scene);
     // Posters on the walls: blobs of object colors on the background above the horizon. (A goal-shaped blob
     // standing on the floor at the carpet's edge looks like a goal in one frame; the filter's gate handles that.)
     const world::CameraPose camera = world::camera_pose(pose, head);

@@ -2,7 +2,6 @@
 // baseline map trained on simulator ground truth (tests/support/sim_baseline_map.hpp): detection precision and
 // recall per object kind, range and bearing errors against the true pose. Seeded: the same numbers every run.
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -18,16 +17,14 @@
 #include "robot/scenario/scenario.hpp"
 #include "robot/sim/frame_simulator.hpp"
 #include "robot/sim/scene.hpp"
+#include "tests/support/detection_scoring.hpp"
 #include "tests/support/sim_baseline_map.hpp"
 
 namespace autocolor::vision {
 namespace {
 
-struct KindStats {
-  int detectable = 0, found = 0, detections = 0, false_detections = 0, measured = 0;
+struct KindStats : test::DetectionCounts {
   std::vector<double> range_error_ratio, bearing_error_deg;
-  double precision() const { return detections ? 1.0 - static_cast<double>(false_detections) / detections : 1.0; }
-  double recall() const { return detectable ? static_cast<double>(found) / detectable : 1.0; }
 };
 
 double percentile(std::vector<double> values, double share) {
@@ -42,34 +39,18 @@ double mean(const std::vector<double>& values) {
   return values.empty() ? 0 : sum / static_cast<double>(values.size());
 }
 
-// Per object: visible pixels of each colored band (truth labels inside the object's id) and whether it is clipped.
-struct Visibility {
-  std::array<int, 2> band_pixels{};
-  bool clipped = false;
-};
-
-std::vector<Visibility> visibility_of(const world::FieldStructure& field, const sim::SimulatedFrame& frame) {
-  std::vector<Visibility> visible(field.objects.size());
-  for (int v = 0; v < frame.labels.rows; ++v)
-    for (int u = 0; u < frame.labels.cols; ++u) {
-      const int id = frame.object_ids(v, u);
-      if (id < sim::kFirstObjectId || id >= sim::kFirstObjectId + static_cast<int>(field.objects.size())) continue;
-      const auto index = static_cast<std::size_t>(id - sim::kFirstObjectId);
-      const auto& bands = field.objects[index].bands;
-      for (std::size_t b = 0; b < bands.size() && b < 2; ++b)
-        if (frame.labels(v, u) == color::label_of(bands[b].color)) ++visible[index].band_pixels[b];
-      if (u == 0 || v == 0 || u == frame.labels.cols - 1 || v == frame.labels.rows - 1) visible[index].clipped = true;
-    }
-  return visible;
+// Per object: visible pixels of each colored band (truth labels inside the object's id).
+std::vector<test::Visibility> visibility_of(const world::FieldStructure& field, const sim::SimulatedFrame& frame) {
+  const int objects = static_cast<int>(field.objects.size());
+  return test::visibility_of(field, frame.labels, [&frame, objects](int v, int u) {
+    const int index = frame.object_ids(v, u) - sim::kFirstObjectId;
+    return index >= 0 && index < objects ? index : -1;
+  });
 }
 
 // An object the recognizer must find: every band shows enough pixels and nothing is cut off by the border.
-bool detectable(const world::FieldObject& object, const Visibility& visibility) {
-  const int needed = object.kind == world::ObjectKind::Goal ? 60 : 12;
-  if (visibility.clipped) return false;
-  for (std::size_t b = 0; b < object.bands.size() && b < 2; ++b)
-    if (visibility.band_pixels[b] < needed) return false;
-  return true;
+bool detectable(const world::FieldObject& object, const test::Visibility& visibility) {
+  return !visibility.clipped && test::shows_every_band(object, visibility);
 }
 
 std::map<world::ObjectKind, KindStats> run_frames(const scenario::Scenario& scenario, const color::ColorMap& map,
@@ -88,32 +69,15 @@ std::map<world::ObjectKind, KindStats> run_frames(const scenario::Scenario& scen
     const world::Pose2D pose{x(rng), y(rng), heading(rng)};
     const world::HeadAngles head{pan(rng), tilt(rng)};
     simulator.render(world::camera_pose(pose, head), lighting, rng, frame);
-    const std::vector<Visibility> visible = visibility_of(field, frame);
+    const std::vector<test::Visibility> visible = visibility_of(field, frame);
     const FrameObjects& objects = pipeline.process(frame.image, map, head);
-    std::vector<bool> found(field.objects.size(), false);
-    for (const Detection& detection : objects.detections) {
-      const auto index = static_cast<std::size_t>(detection.object_index);
-      const world::FieldObject& object = field.objects[index];
-      KindStats& kind = stats[object.kind];
-      ++kind.detections;
-      const bool any_visible = visible[index].band_pixels[0] + visible[index].band_pixels[1] > 0;
-      if (!any_visible || found[index]) {
-        ++kind.false_detections;
-        continue;
-      }
-      found[index] = true;
-      if (detection.clipped || visible[index].clipped) continue;  // the range of a clipped object is a lower bound
+    test::score_detections(field, objects.detections, visible, stats, detectable,
+                           [&pose](const Detection& detection, const world::FieldObject& object, KindStats& kind) {
       const world::RangeBearing truth = world::range_bearing(pose, object.position);
       kind.range_error_ratio.push_back(std::abs(detection.measurement.range - truth.range) / truth.range);
       kind.bearing_error_deg.push_back(
           world::rad_to_deg(std::abs(world::normalize_angle(detection.measurement.bearing - truth.bearing))));
-    }
-    for (std::size_t o = 0; o < field.objects.size(); ++o) {
-      if (!detectable(field.objects[o], visible[o])) continue;
-      KindStats& kind = stats[field.objects[o].kind];
-      ++kind.detectable;
-      kind.found += found[o];
-    }
+    });
   }
   return stats;
 }
