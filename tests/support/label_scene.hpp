@@ -67,6 +67,8 @@ struct LabelScene {
   cv::Mat1s object_index;    // index into FieldStructure::objects, -1 for carpet, lines and background
 };
 
+// Written apart from core/learning/internal/ray_cast on purpose: structure_view_test checks core's ray caster
+// against this one, so the textbook formulas they share (slab test, sphere quadratic) stay two copies.
 namespace internal {
 struct Hit {
   double distance = std::numeric_limits<double>::infinity();
