@@ -125,10 +125,15 @@ test("a stored illumination is put in use by hand; an unknown one is 404", async
   assert.equal(response.status, 202);
   assert.deepEqual((await json(response)).illumination, { id: other.id, name: other.name });
   // The loop applies it before its next frame and says so (its own test may later switch away if the light differs).
-  await eventually(async () => {
+  const switched = await eventually(async () => {
     const { events } = await json(await get("/api/v1/events"));
     return events.find((e) => e.message === `using illumination '${other.name}': chosen by hand over REST`);
   }, { what: "the hand switch in the event log" });
+  // The event is logged before the frame that shows the switch is published, so until a later frame the status
+  // still shows the baseline: waiting for the baseline below would pass at once, and the switch to the copy
+  // would show afterwards, until the switch back lands (the next test would then delete a copy it saw in use).
+  await eventually(async () => (await json(await get("/api/v1/status"))).robot_time_s > switched.robot_time_s,
+                   { what: "a frame after the hand switch" });
   assert.equal((await post("/api/v1/illuminations/999/use", {})).status, 404);
   // Back to the baseline (the copy has the same statistics, so the adapter's test keeps either).
   const original = baseline;
