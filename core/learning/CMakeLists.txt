@@ -14,4 +14,5 @@ autocolor_library(learning
     internal/anchor.cpp
     internal/sample_spread.cpp
     internal/view_registration.cpp
+    internal/chroma_blob.cpp
   PUBLIC autocolor::world autocolor::color autocolor::illumination autocolor::agent autocolor::opencv Eigen3::Eigen)

@@ -14,6 +14,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/learning/internal/anchor.hpp"
+#include "core/learning/internal/chroma_blob.hpp"
 #include "core/learning/internal/known_colors.hpp"
 #include "core/learning/internal/sample_spread.hpp"
 #include "core/learning/internal/view_registration.hpp"
@@ -72,6 +73,11 @@ std::string describe(const world::FieldStructure& field, const Surface& surface)
     case SurfaceKind::Nothing: break;
   }
   return "nothing";
+}
+
+// How the region was registered, for the messages.
+const char* registration_tag(const ExtractionResult& result) {
+  return result.anchored ? " (anchored)" : result.blob_registered ? " (own blob)" : result.view_registered ? " (registered)" : "";
 }
 
 std::vector<Surface> surfaces_of_color(const world::FieldStructure& field, FieldColor color) {
@@ -142,13 +148,15 @@ cv::Point2d pixel_shift(const Context& context, const std::vector<Eigen::Vector3
   return shift;
 }
 
+internal::AnchorOptions anchor_options(const ExtractionOptions& options) {
+  return {options.anchor_search_px, options.min_anchor_pixels, options.min_anchor_scale, options.max_anchor_scale};
+}
+
 // Registers the predicted region by the first band of the same object whose color is known and which the
 // current map finds beside it.
 std::optional<internal::Registration> anchor_region(const Context& context, const Surface& surface) {
   if (surface.kind != SurfaceKind::ObjectPart || context.classified.empty()) return std::nullopt;
   const world::FieldObject& object = context.field.objects.at(static_cast<std::size_t>(surface.object));
-  const internal::AnchorOptions anchor_options{context.options.anchor_search_px, context.options.min_anchor_pixels,
-                                               context.options.min_anchor_scale, context.options.max_anchor_scale};
   for (std::size_t band = 0; band < object.bands.size(); ++band) {
     const FieldColor anchor_color = object.bands[band].color;
     const auto label = context.known[color::label_of(anchor_color)];
@@ -156,9 +164,30 @@ std::optional<internal::Registration> anchor_region(const Context& context, cons
     const cv::Mat1b predicted = context.predicted.mask_of(Surface::part(surface.object, static_cast<int>(band)));
     cv::Mat1b observed;
     cv::compare(context.classified, *label, observed, cv::CMP_EQ);
-    if (auto registration = internal::register_by_anchor(predicted, observed, anchor_options)) return registration;
+    if (auto registration = internal::register_by_anchor(predicted, observed, anchor_options(context.options)))
+      return registration;
   }
   return std::nullopt;
+}
+
+// Pixels the current map does not give a known color other than the target's (255); all of them without a map.
+cv::Mat1b not_other_known_colors(const Context& context) {
+  if (context.classified.empty()) return cv::Mat1b(context.frame.size(), static_cast<std::uint8_t>(255));
+  cv::Mat1b allowed_label(1, 256, static_cast<std::uint8_t>(255));
+  for (std::size_t c = 0; c < color::kFieldColorCount; ++c)
+    if (context.known[c] && c != color::label_of(context.color)) allowed_label(0, *context.known[c]) = 0;
+  cv::Mat1b allowed;
+  cv::LUT(context.classified, allowed_label, allowed);
+  return allowed;
+}
+
+// Registers an object part's predicted region by the part's own blob in the frame (internal/chroma_blob.hpp).
+std::optional<internal::Registration> register_by_own_blob(const Context& context, const Surface& surface,
+                                                           const cv::Mat1b& region, const cv::Mat1b& allowed) {
+  if (!context.options.own_blob_registration || surface.kind != SurfaceKind::ObjectPart) return std::nullopt;
+  const std::optional<cv::Mat1b> blob = internal::chroma_blob(context.frame, region, allowed, {});
+  if (!blob) return std::nullopt;
+  return internal::register_by_anchor(region, *blob, anchor_options(context.options));
 }
 
 // The shift aligning the predicted known-color surfaces near `region` with the frame's classification, when
@@ -211,12 +240,19 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
     return result;
   }
 
+  const cv::Mat1b allowed = not_other_known_colors(context);
   int margin_x = options.anchored_margin_px, margin_y = options.anchored_margin_px;
-  if (const auto registration = anchor_region(context, surface)) {
+  const auto take_registration = [&](const internal::Registration& registration) {
     const cv::Rect box = cv::boundingRect(region);
+    result.anchor_shift = registration.shift({box.x + 0.5 * box.width, box.y + 0.5 * box.height});
+    region = internal::apply_registration(region, registration);
+  };
+  if (const auto registration = anchor_region(context, surface)) {
     result.anchored = true;
-    result.anchor_shift = registration->shift({box.x + 0.5 * box.width, box.y + 0.5 * box.height});
-    region = internal::apply_registration(region, *registration);
+    take_registration(*registration);
+  } else if (const auto own = register_by_own_blob(context, surface, region, allowed)) {
+    result.blob_registered = true;
+    take_registration(*own);
   } else {
     PoseUncertainty residual = context.view.uncertainty;
     if (const auto shift = register_view(context, region); shift) {
@@ -250,11 +286,6 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
 
   // Pixels the current map already gives another known color are not samples of this one.
   if (!context.classified.empty()) {
-    cv::Mat1b allowed_label(1, 256, static_cast<std::uint8_t>(255));
-    for (std::size_t c = 0; c < color::kFieldColorCount; ++c)
-      if (context.known[c] && c != color::label_of(context.color)) allowed_label(0, *context.known[c]) = 0;
-    cv::Mat1b allowed;
-    cv::LUT(context.classified, allowed_label, allowed);
     const int before = cv::countNonZero(region);
     const cv::Mat1b unmasked = region.clone();
     cv::bitwise_and(region, allowed, region);
@@ -262,7 +293,7 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
     if (before > 0 && cv::countNonZero(region) < options.min_unknown_share * before) {
       result.rejection = Rejection::TooSpread;
       std::ostringstream message;
-      message << name << (result.anchored ? " (anchored)" : result.view_registered ? " (registered)" : "") << ": "
+      message << name << registration_tag(result) << ": "
               << before - cv::countNonZero(region) << " of " << before << " pixels are other known colors (";
       const char* separator = "";
       for (std::size_t c = 0; c < color::kFieldColorCount; ++c) {
@@ -286,7 +317,7 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
     for (int u = 0; u < region.cols; ++u)
       if (region(v, u)) samples.push_back(context.frame(v, u));
   std::ostringstream message;
-  message << name << (result.anchored ? " (anchored)" : result.view_registered ? " (registered)" : "") << ": " << samples.size() << " of "
+  message << name << registration_tag(result) << ": " << samples.size() << " of "
           << result.predicted_pixels << " predicted pixels after a " << margin_x << "x" << margin_y << " px margin";
   if (samples.size() < options.min_pixels) {
     result.rejection = Rejection::TooFewPixels;

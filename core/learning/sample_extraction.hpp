@@ -51,6 +51,9 @@ struct ExtractionOptions {
   int anchor_search_px = 40;       // how far from its prediction a known band's blob may be found
   int max_registration_shift_px = 80;  // how far the view registration by known colors searches (x; y half)
   int min_anchor_pixels = 12;      // a known band smaller than this in the image anchors nothing
+  // With no known band beside it, an object part is registered by its own blob (the pixels whose chroma points
+  // the way its predicted core's does) before the known colors around it are tried.
+  bool own_blob_registration = true;
   double min_anchor_scale = 0.6, max_anchor_scale = 1.6;  // observed / predicted size of the anchor blob
   std::size_t min_pixels = 30;     // fewer samples than this: TooFewPixels
   double max_occluded_share = 0.35;  // of an object part's own silhouette hidden by others: Occluded
@@ -76,8 +79,9 @@ struct ExtractionResult {
   cv::Mat1b mask;                       // where they were taken (255), image-sized; empty when not in view
   Surface surface;                      // the surface sampled (or the one that was rejected)
   bool anchored = false;                // a known band of the same object registered the region
+  bool blob_registered = false;         // else the part's own blob did
   bool view_registered = false;         // else the known colors around it did (carpet, lines, known objects)
-  cv::Point2d anchor_shift{0, 0};       // pixels either moved the predicted region by
+  cv::Point2d anchor_shift{0, 0};       // pixels any of them moved the predicted region by
   int margin_x_px = 0, margin_y_px = 0;  // the erosion used
   double occluded_share = 0;            // of the part's silhouette hidden by other objects
   std::size_t predicted_pixels = 0;     // visible predicted region before the margin

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -87,20 +88,47 @@ TEST(ExtractSamples, WithPoseErrorAKnownBandAnchorsThePinkBand) {
   }
 }
 
-TEST(ExtractSamples, WithPoseErrorAndNoAnchorTheMarginGrowsAndNothingImpureIsTaken) {
-  // Unanchored, the margin covers one sigma of the pixel shift: the beacon's band is then too small and is
+TEST(ExtractSamples, WithPoseErrorAndNoRegistrationTheMarginGrowsAndNothingImpureIsTaken) {
+  // Unregistered, the margin covers one sigma of the pixel shift: the beacon's band is then too small and is
   // rejected rather than sampled impurely; the goal, wider than the shift, still gives pure samples.
   const Shot beacon(kNearBeacon, {}, 3);
   const Shot goal(facing(-1300, 300, -2850, 0), {}, 4);
+  ExtractionOptions unregistered;
+  unregistered.own_blob_registration = false;
   for (const world::Pose2D& error : pose_errors()) {
-    const ExtractionResult band =
-        extract_color_samples(beacon.field, kErs7, beacon.believed(error, kUncertain), beacon.frame, FieldColor::Pink, nullptr);
+    const ExtractionResult band = extract_color_samples(beacon.field, kErs7, beacon.believed(error, kUncertain),
+                                                        beacon.frame, FieldColor::Pink, nullptr, unregistered);
     EXPECT_EQ(band.rejection, Rejection::TooFewPixels) << band.message;
     EXPECT_GE(band.margin_x_px, 15);
-    const ExtractionResult blue =
-        extract_color_samples(goal.field, kErs7, goal.believed(error, kUncertain), goal.frame, FieldColor::Blue, nullptr);
+    const ExtractionResult blue = extract_color_samples(goal.field, kErs7, goal.believed(error, kUncertain), goal.frame,
+                                                        FieldColor::Blue, nullptr, unregistered);
     ASSERT_TRUE(blue.ok()) << blue.message;
     EXPECT_GE(purity(blue.mask, goal.truth, FieldColor::Blue), 0.99) << blue.message;
+  }
+}
+
+TEST(ExtractSamples, WithPoseErrorAPartIsRegisteredByItsOwnBlob) {
+  // The same pose errors shift the band by up to more than half its width; its chroma, unlike its neighbours',
+  // finds it when the middle of the prediction still lies on it (4 of the 10 errors; the others are rejected),
+  // and the anchored margin then suffices. The far goal, wider, is registered under 9 of them (the tenth moves
+  // the middle of its prediction off it). Nothing taken is impure.
+  const Shot beacon(kNearBeacon, {}, 3);
+  const Shot far_goal(facing(500, 800, -2850, 0), {}, 4);  // 3.4 m
+  const std::vector<world::Pose2D> errors = pose_errors();
+  for (const auto& [shot, color, min_registered] :
+       {std::tuple{&beacon, FieldColor::Pink, std::size_t{4}}, std::tuple{&far_goal, FieldColor::Blue, errors.size() - 1}}) {
+    std::size_t registered = 0;
+    for (const world::Pose2D& error : errors) {
+      const ExtractionResult result =
+          extract_color_samples(shot->field, kErs7, shot->believed(error, kUncertain), shot->frame, color, nullptr);
+      if (!result.ok()) continue;
+      EXPECT_GE(purity(result.mask, shot->truth, color), 0.99) << result.message;
+      if (!result.blob_registered) continue;
+      ++registered;
+      EXPECT_EQ(result.margin_x_px, ExtractionOptions{}.anchored_margin_px);
+      EXPECT_GE(result.samples.size(), 0.5 * result.predicted_pixels) << result.message;
+    }
+    EXPECT_GE(registered, min_registered) << color::name_of(color);
   }
 }
 
