@@ -4,8 +4,17 @@
 
 namespace autocolor::daemon {
 
+namespace {
+sim::SimulatedRobotOptions options_with(std::uint64_t seed, double frame_rate_hz) {
+  sim::SimulatedRobotOptions options;
+  options.seed = seed;
+  options.frame_rate_hz = frame_rate_hz;
+  return options;
+}
+}  // namespace
+
 SimulatedSource::SimulatedSource(scenario::Scenario scenario, std::uint64_t seed, double frame_rate_hz)
-    : SimulatedRobot(std::move(scenario), {.start_pose_index = 0, .seed = seed, .frame_rate_hz = frame_rate_hz}) {}
+    : SimulatedRobot(std::move(scenario), options_with(seed, frame_rate_hz)) {}
 
 void SimulatedSource::change_lighting(const Lighting& target, LightingChange change, double duration_s) {
   if (change == LightingChange::Step || duration_s <= 0) {
