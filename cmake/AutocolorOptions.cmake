@@ -19,3 +19,16 @@ if(AUTOCOLOR_SANITIZE)
   target_compile_options(autocolor_options INTERFACE -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(autocolor_options INTERFACE -fsanitize=address,undefined)
 endif()
+
+# autocolor_quiet_gcc12_intrinsics(TARGET...): for targets whose code instantiates Eigen's AVX-512 kernels.
+# GCC 12 reports -Wmaybe-uninitialized inside its own intrinsics headers, system headers though they are: their
+# don't-care operands are self-initialised locals (`__m512d __Y = __Y;`, GCC bug 105593). The forced include
+# reads those headers first under a pragma that ignores the warning in their text only; our code and Eigen's
+# keep it.
+function(autocolor_quiet_gcc12_intrinsics)
+  if(AUTOCOLOR_NATIVE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    foreach(target ${ARGN})
+      target_compile_options(${target} PRIVATE "SHELL:-include ${PROJECT_SOURCE_DIR}/cmake/quiet_gcc12_intrinsics.hpp")
+    endforeach()
+  endif()
+endfunction()

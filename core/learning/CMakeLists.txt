@@ -16,3 +16,5 @@ autocolor_library(learning
     internal/view_registration.cpp
     internal/chroma_blob.cpp
   PUBLIC autocolor::world autocolor::color autocolor::illumination autocolor::agent autocolor::opencv Eigen3::Eigen)
+# The trackers' SelfAdjointEigenSolver instantiates Eigen's AVX-512 kernels.
+autocolor_quiet_gcc12_intrinsics(autocolor_learning)
