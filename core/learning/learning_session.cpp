@@ -9,6 +9,7 @@ namespace autocolor::learning {
 std::string SessionOptions::validation_error() const {
   if (scan_pans_rad.empty() || scan_tilts_rad.empty()) return "scan_pans_rad and scan_tilts_rad must not be empty";
   if (frames_per_scan_pan < 1 || frames_per_look < 1) return "frames_per_scan_pan and frames_per_look must be >= 1";
+  if (frames_per_localize_pan < 0) return "frames_per_localize_pan must be >= 0";
   if (max_settle_frames < 0 || !(settled_head_rad > 0)) return "max_settle_frames must be >= 0, settled_head_rad > 0";
   if (!(max_walk_s > 0)) return "max_walk_s must be > 0";
   if (trusted_scanned_white_samples < 1) return "trusted_scanned_white_samples must be >= 1";
@@ -160,6 +161,13 @@ class Session {
       result_.colors.learn(FieldColor::White, white_pool_, rng_);
   }
 
+  void look_around() {
+    for (double pan : options_.localize_pans_rad) {
+      settle_head({pan, options_.localize_tilt_rad});
+      for (int i = 0; i < options_.frames_per_localize_pan; ++i) frame();
+    }
+  }
+
   void move_and_learn(const LearningStep& step) {
     StepOutcome outcome = begin(step.color);
     outcome.target = step.target;
@@ -174,6 +182,7 @@ class Session {
       }
       frame();
     }
+    look_around();
     outcome.believed_pose = tracker_.pose();
     outcome.uncertainty = tracker_.uncertainty();
     std::vector<cv::Vec3b> samples;

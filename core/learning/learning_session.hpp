@@ -53,6 +53,12 @@ struct SessionOptions {
   int max_settle_frames = 30;           // the head reaches its target within this many frames, or looks anyway
   double settled_head_rad = 0.02;
   double max_walk_s = 90;               // a walk not done by then is stopped where it is
+  // On arriving, before the look, the robot looks around where it stands so that the tracker corrects what the
+  // walk left (a 17° heading error put a pink band's anchor beyond the anchor search): the head at each of these
+  // pans, at a tilt that sees the lines and the landmarks, for a few frames each.
+  std::vector<double> localize_pans_rad = {-0.9, 0.0, 0.9};
+  double localize_tilt_rad = -0.25;
+  int frames_per_localize_pan = 3;
   // Each planned pose's frames also add white (lines, poles) to the scanned white samples, and white is refitted
   // on them all, when the extraction needed at most this margin (the pose was known well there).
   int max_pooled_white_margin_px = 4;

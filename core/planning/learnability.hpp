@@ -33,8 +33,9 @@ struct ViewOptions {
   double min_inside_share = 0.85;  // of the band's projected box inside the image ("fully or mostly within")
   double min_area_px = 60;         // of the band's projected box inside the image
   // What the learner keeps of a band beside a known one: its box eroded by the anchored margin on every side
-  // must still hold this many pixels (learning::ExtractionOptions: a 2 px margin, 30 pixels a frame).
-  double erosion_px = 2, min_eroded_area_px = 40;
+  // must still hold this many pixels (learning::ExtractionOptions: a 2 px margin, 30 pixels a frame; twice
+  // that, because the robot stands anywhere in the cell: at 40, pink bands kept 25-28 pixels where it stood).
+  double erosion_px = 2, min_eroded_area_px = 60;
 
   // Empty when valid, else what is wrong.
   std::string validation_error() const;
