@@ -10,6 +10,8 @@ std::string SessionOptions::validation_error() const {
   if (scan_pans_rad.empty() || scan_tilts_rad.empty()) return "scan_pans_rad and scan_tilts_rad must not be empty";
   if (frames_per_scan_pan < 1 || frames_per_look < 1) return "frames_per_scan_pan and frames_per_look must be >= 1";
   if (frames_per_localize_pan < 0) return "frames_per_localize_pan must be >= 0";
+  if (max_corrective_walks < 0 || !(arrival_tolerance_mm > 0) || !(arrival_tolerance_rad > 0))
+    return "max_corrective_walks must be >= 0, the arrival tolerances > 0";
   if (max_settle_frames < 0 || !(settled_head_rad > 0)) return "max_settle_frames must be >= 0, settled_head_rad > 0";
   if (!(max_walk_s > 0)) return "max_walk_s must be > 0";
   if (trusted_scanned_white_samples < 1) return "trusted_scanned_white_samples must be >= 1";
@@ -161,6 +163,27 @@ class Session {
       result_.colors.learn(FieldColor::White, white_pool_, rng_);
   }
 
+  void walk_to(const world::Pose2D& target) {
+    robot_.set_head(options_.walking_head);
+    robot_.walk(agent::WalkCommand::absolute(target, tracker_.pose()));
+    tracker_.on_walk_started();
+    const double walk_started = robot_.now();
+    while (robot_.is_walking()) {
+      if (robot_.now() - walk_started > options_.max_walk_s) {
+        robot_.stop_walking();
+        break;
+      }
+      frame();
+    }
+  }
+
+  // Whether the tracker believes the robot is where the step wants it.
+  bool arrived_at(const world::Pose2D& target) const {
+    const world::Pose2D off = world::between(target, tracker_.pose());
+    return std::hypot(off.x, off.y) <= options_.arrival_tolerance_mm &&
+           std::abs(off.theta) <= options_.arrival_tolerance_rad;
+  }
+
   void look_around() {
     for (double pan : options_.localize_pans_rad) {
       settle_head({pan, options_.localize_tilt_rad});
@@ -171,18 +194,12 @@ class Session {
   void move_and_learn(const LearningStep& step) {
     StepOutcome outcome = begin(step.color);
     outcome.target = step.target;
-    robot_.set_head(options_.walking_head);
-    robot_.walk(agent::WalkCommand::absolute(step.target, tracker_.pose()));
-    tracker_.on_walk_started();
-    const double walk_started = robot_.now();
-    while (robot_.is_walking()) {
-      if (robot_.now() - walk_started > options_.max_walk_s) {
-        robot_.stop_walking();
-        break;
-      }
-      frame();
-    }
+    walk_to(step.target);
     look_around();
+    for (int walk = 0; walk < options_.max_corrective_walks && !arrived_at(step.target); ++walk) {
+      walk_to(step.target);
+      look_around();
+    }
     outcome.believed_pose = tracker_.pose();
     outcome.uncertainty = tracker_.uncertainty();
     std::vector<cv::Vec3b> samples;

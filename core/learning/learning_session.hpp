@@ -59,6 +59,11 @@ struct SessionOptions {
   std::vector<double> localize_pans_rad = {-0.9, 0.0, 0.9};
   double localize_tilt_rad = -0.25;
   int frames_per_localize_pan = 3;
+  // The gait's slip is open loop: a walk the odometry calls done left the robot 530 mm short of a pink step's
+  // target, where no pink band was in view. When the tracker, after looking around, puts the robot farther
+  // than this from the target, it walks there again from its corrected belief (at most this many times).
+  int max_corrective_walks = 2;
+  double arrival_tolerance_mm = 150, arrival_tolerance_rad = 0.17;
   // Each planned pose's frames also add white (lines, poles) to the scanned white samples, and white is refitted
   // on them all, when the extraction needed at most this margin (the pose was known well there).
   int max_pooled_white_margin_px = 4;

@@ -1,6 +1,7 @@
 // Learning against the simulated ERS-7 on the default scenario: the projection against the simulator's
 // per-pixel ground truth, and a whole session learning the five localization colors.
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -121,6 +122,68 @@ TEST(SimulatedLearning, ASessionOnTheDefaultFieldLearnsTheFiveColorsWith90Percen
     std::cout << color::name_of(color) << " recall " << label.recall() << " precision " << label.precision() << "\n";
     EXPECT_GE(label.recall(), 0.90) << color::name_of(color);
   }
+}
+
+// Legs whose odometry calls a walk done when it covered 70% of the way (the slip the gait draws per walk, made
+// systematic), and a tracker that knows the true pose: what the lines and landmarks give the session.
+class ShortWalkingRobot : public agent::Robot {
+ public:
+  explicit ShortWalkingRobot(sim::SimulatedRobot& legs) : legs_(legs) {}
+  agent::RobotDescription describe() const override { return legs_.describe(); }
+  double now() const override { return legs_.now(); }
+  std::optional<agent::CameraFrame> next_frame() override { return legs_.next_frame(); }
+  world::Pose2D take_odometry() override { return legs_.take_odometry(); }
+  void walk(const agent::WalkCommand& command) override {
+    const world::Pose2D& target = command.relative_target;
+    legs_.walk(agent::WalkCommand::relative({kCovered * target.x, kCovered * target.y, target.theta}));
+  }
+  void stop_walking() override { legs_.stop_walking(); }
+  bool is_walking() const override { return legs_.is_walking(); }
+  void set_head(const world::HeadAngles& head) override { legs_.set_head(head); }
+  static constexpr double kCovered = 0.7;
+
+ private:
+  sim::SimulatedRobot& legs_;
+};
+
+class TruePoseTracker : public PoseTracker {
+ public:
+  TruePoseTracker(agent::Robot& robot, const sim::SimulatedRobot& truth) : robot_(robot), truth_(truth) {}
+  void start_at(const world::Pose2D&) override {}
+  std::optional<agent::CameraFrame> next_frame(const color::ColorMap*) override { return robot_.next_frame(); }
+  world::Pose2D pose() const override { return truth_.true_pose(); }
+  PoseUncertainty uncertainty() const override { return {40, world::deg_to_rad(2)}; }
+
+ private:
+  agent::Robot& robot_;
+  const sim::SimulatedRobot& truth_;
+};
+
+TEST(SimulatedLearning, AWalkThatFellShortIsWalkedAgainFromTheCorrectedBelief) {
+  const scenario::Scenario& scene = default_scenario();
+  const world::Pose2D start = scene.start_poses.at(0);
+  const auto way_to = [&](const LearningStep& step) { return std::hypot(step.target.x - start.x, step.target.y - start.y); };
+  const std::vector<LearningStep> plan = facing_plan(scene.field);
+  const LearningStep step = *std::max_element(plan.begin(), plan.end(), [&](const auto& a, const auto& b) {
+    return way_to(a) < way_to(b);
+  });
+  const double way = way_to(step);
+  ASSERT_GT(way, 1500);
+  auto distance_left = [&](int corrective_walks) {
+    sim::SimulatedRobot legs(scene);
+    ShortWalkingRobot robot(legs);
+    TruePoseTracker tracker(robot, legs);
+    SessionOptions options;
+    options.max_corrective_walks = corrective_walks;
+    std::mt19937_64 rng(5);
+    const SessionResult result = run_learning_session(robot, scene.field, start, {&step, 1}, tracker, options, rng);
+    return std::hypot(result.believed_pose.x - step.target.x, result.believed_pose.y - step.target.y);
+  };
+  // Without a second walk the robot stops about 30% of the way short; each walk again covers 70% of what is
+  // left, so one more brings it within 9% of the way, under the tolerance.
+  const double open_loop = distance_left(0);
+  EXPECT_NEAR(open_loop, (1 - ShortWalkingRobot::kCovered) * way, 0.1 * way);
+  EXPECT_LE(distance_left(SessionOptions{}.max_corrective_walks), SessionOptions{}.arrival_tolerance_mm);
 }
 
 }  // namespace
