@@ -1,5 +1,8 @@
 // The adaptation experiments, small and seeded, on the simulated robot (full runs: docs/results-adaptation.md).
+#include <cstdint>
 #include <filesystem>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -44,18 +47,28 @@ TEST(Table2, AdaptMinorKeepsTheMeasurementsUnderASlowChange) {
   EXPECT_GT(minor.segmentation.mean, 0.8);
 }
 
+// One trial of Table III's find-and-walk under one of its illuminants, row by row in the order of `conditions`.
+Table3Result one_table3_trial(std::uint64_t seed, std::size_t illuminant, std::vector<Table3Condition> conditions,
+                              double time_limit_s) {
+  Table3Options options;
+  options.trials = 1;
+  options.seed = seed;
+  options.illuminants = {default_table3_illuminants().at(illuminant)};
+  options.conditions = std::move(conditions);
+  options.time_limit_s = time_limit_s;
+  Table3Result result = run_table3_experiment(default_scenario(), options);
+  EXPECT_EQ(result.rows.size(), options.conditions.size());
+  return result;
+}
+
 // Table III's sudden change with one illuminant and one trial: with Adapt_major the robot switches to the
 // light's learned map and reaches the ball; with Adapt_minor alone it does not, or takes far longer.
 TEST(Table3, ASuddenChangeNeedsAdaptMajor) {
-  Table3Options options;
-  options.trials = 1;
-  options.seed = 3;
-  options.illuminants = {default_table3_illuminants()[0]};
-  options.conditions = {{LightChange::Constant, agent::AdaptMode::None},
-                        {LightChange::Sudden, agent::AdaptMode::Minor},
-                        {LightChange::Sudden, agent::AdaptMode::Both}};
-  options.time_limit_s = 40;
-  const Table3Result result = run_table3_experiment(default_scenario(), options);
+  const Table3Result result = one_table3_trial(3, 0,
+                                               {{LightChange::Constant, agent::AdaptMode::None},
+                                                {LightChange::Sudden, agent::AdaptMode::Minor},
+                                                {LightChange::Sudden, agent::AdaptMode::Both}},
+                                               40);
   ASSERT_EQ(result.rows.size(), 3u);
   const Table3Row& constant = result.rows[0];
   const Table3Row& minor = result.rows[1];
@@ -72,13 +85,8 @@ TEST(Table3, ASuddenChangeNeedsAdaptMajor) {
 // unlabelled, the carpet beyond them green), else the robot loses the ball in most frames and, once the light
 // has dimmed, searches until the time limit (it did: 30 s, docs/results-adaptation.md).
 TEST(Table3, TheBallIsReachedUnderASlowChangeWithBothAdaptations) {
-  Table3Options options;
-  options.trials = 1;
-  options.seed = 8;
-  options.illuminants = {default_table3_illuminants()[2]};
-  options.conditions = {{LightChange::Constant, agent::AdaptMode::None}, {LightChange::Slow, agent::AdaptMode::Both}};
-  options.time_limit_s = 30;
-  const Table3Result result = run_table3_experiment(default_scenario(), options);
+  const Table3Result result = one_table3_trial(
+      8, 2, {{LightChange::Constant, agent::AdaptMode::None}, {LightChange::Slow, agent::AdaptMode::Both}}, 30);
   ASSERT_EQ(result.rows.size(), 2u);
   const Table3Row& constant = result.rows[0];
   const Table3Row& slow = result.rows[1];
@@ -92,15 +100,11 @@ TEST(Table3, TheBallIsReachedUnderASlowChangeWithBothAdaptations) {
 // time limit; with both adaptations it reaches the ball as fast as under a constant light. Detect_major flags
 // the dimming in neither (no switch, no new light): only Adapt_minor can follow it.
 TEST(Table3, ASlowChangeNeedsAdaptMinor) {
-  Table3Options options;
-  options.trials = 1;
-  options.seed = 9;
-  options.illuminants = {default_table3_illuminants()[2]};
-  options.conditions = {{LightChange::Constant, agent::AdaptMode::None},
-                        {LightChange::Slow, agent::AdaptMode::Major},
-                        {LightChange::Slow, agent::AdaptMode::Both}};
-  options.time_limit_s = 30;
-  const Table3Result result = run_table3_experiment(default_scenario(), options);
+  const Table3Result result = one_table3_trial(9, 2,
+                                               {{LightChange::Constant, agent::AdaptMode::None},
+                                                {LightChange::Slow, agent::AdaptMode::Major},
+                                                {LightChange::Slow, agent::AdaptMode::Both}},
+                                               30);
   ASSERT_EQ(result.rows.size(), 3u);
   const Table3Row& constant = result.rows[0];
   const Table3Row& major = result.rows[1];
