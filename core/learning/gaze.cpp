@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -60,6 +61,30 @@ std::optional<Gaze> choose_gaze(const world::FieldStructure& field, const world:
       const double score = gaze.expected_samples + 1e-6 * gaze.visible_pixels;
       if (score > best_score) best_score = score, best = gaze;
     }
+  }
+  return best;
+}
+
+std::optional<double> choose_line_scan_heading(const world::FieldStructure& field,
+                                               const world::CameraIntrinsics& intrinsics,
+                                               const world::HeadGeometry& geometry, const world::Pose2D& position,
+                                               std::span<const double> pans, std::span<const double> tilts,
+                                               int margin_px, int headings) {
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, {2 * margin_px + 1, 2 * margin_px + 1});
+  std::optional<double> best;
+  int best_pixels = 0;
+  for (int turn = 1; turn < headings; ++turn) {
+    const double heading = world::normalize_angle(position.theta + 2 * std::numbers::pi * turn / headings);
+    int pixels = 0;
+    for (double tilt : tilts)
+      for (double pan : pans) {
+        const world::Pose2D body{position.x, position.y, heading};
+        cv::Mat1b lines = render_structure(field, intrinsics, world::camera_pose(body, {pan, tilt}, {}, geometry))
+                              .mask_of(Surface::line());
+        cv::erode(lines, lines, kernel);
+        pixels += cv::countNonZero(lines);
+      }
+    if (pixels > best_pixels) best_pixels = pixels, best = heading;
   }
   return best;
 }

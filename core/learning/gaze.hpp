@@ -5,6 +5,7 @@
 // heading error being registered away), the most visible band when none is expected to survive.
 
 #include <optional>
+#include <span>
 
 #include "core/learning/learned_colors.hpp"
 #include "core/learning/sample_extraction.hpp"
@@ -31,5 +32,15 @@ std::optional<Gaze> choose_gaze(const world::FieldStructure& field, const world:
                                 const world::HeadGeometry& geometry, const world::Pose2D& body,
                                 const PoseUncertainty& uncertainty, FieldColor color, const LearnedColors& known,
                                 const GazeOptions& options = {});
+
+// The body heading to turn to, in place at `position`, from which a head scan over `pans` x `tilts` is predicted
+// to see the most line pixels left after a `margin_px` erosion (a line too thin or too far for the margin counts
+// nothing), among `headings` evenly spaced turns that exclude `position.theta` itself. Nothing when no such turn
+// sees any: the robot's start scan saw no white, and only the structure tells where the lines are.
+std::optional<double> choose_line_scan_heading(const world::FieldStructure& field,
+                                               const world::CameraIntrinsics& intrinsics,
+                                               const world::HeadGeometry& geometry, const world::Pose2D& position,
+                                               std::span<const double> pans, std::span<const double> tilts,
+                                               int margin_px, int headings);
 
 }  // namespace autocolor::learning

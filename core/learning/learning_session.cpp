@@ -15,6 +15,7 @@ std::string SessionOptions::validation_error() const {
   if (max_settle_frames < 0 || !(settled_head_rad > 0)) return "max_settle_frames must be >= 0, settled_head_rad > 0";
   if (!(max_walk_s > 0)) return "max_walk_s must be > 0";
   if (trusted_scanned_white_samples < 1) return "trusted_scanned_white_samples must be >= 1";
+  if (line_scan_headings < 0 || max_relooks < 0) return "line_scan_headings and max_relooks must be >= 0";
   if (std::string error = extraction.validation_error(); !error.empty()) return "extraction: " + error;
   if (std::string error = fit.map.validation_error(); !error.empty()) return "fit.map: " + error;
   return {};
@@ -135,17 +136,36 @@ class Session {
     return outcome;
   }
 
+  void pan_scan(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples,
+                const std::optional<world::Pose2D>& exact_pose) {
+    for (double tilt : options_.scan_tilts_rad)
+      for (double pan : options_.scan_pans_rad) {
+        settle_head({pan, tilt});
+        for (int i = 0; i < options_.frames_per_scan_pan; ++i) sample_frame(color, outcome, samples, exact_pose);
+      }
+  }
+
   // Green from the carpet and white from the lines, panning the head at the start pose, known exactly there.
+  // A start that shows no line near enough for white (all of them behind it, or too thin after the margin)
+  // turns in place to where the structure puts the most and scans again: the turn keeps the position, and the
+  // view registration takes out the heading error the turn leaves.
   void scan(FieldColor color) {
     StepOutcome outcome = begin(color);
     outcome.scanned = true;
     std::vector<cv::Vec3b> samples;
-    for (double tilt : options_.scan_tilts_rad)
-      for (double pan : options_.scan_pans_rad) {
-        settle_head({pan, tilt});
-        for (int i = 0; i < options_.frames_per_scan_pan; ++i) sample_frame(color, outcome, samples, start_);
-      }
+    pan_scan(color, outcome, samples, start_);
     outcome.believed_pose = start_;
+    if (color == FieldColor::White && samples.size() < options_.extraction.min_pixels) {
+      const std::optional<double> heading =
+          choose_line_scan_heading(field_, intrinsics_, options_.head_geometry, start_, options_.scan_pans_rad,
+                                   options_.scan_tilts_rad, options_.extraction.margin_px, options_.line_scan_headings);
+      if (heading) {
+        walk_to({start_.x, start_.y, *heading});
+        pan_scan(color, outcome, samples, std::nullopt);
+        outcome.believed_pose = tracker_.pose();
+        outcome.uncertainty = tracker_.uncertainty();
+      }
+    }
     if (color == FieldColor::White) {
       white_pool_ = samples;
       scanned_white_samples_ = samples.size();
@@ -200,19 +220,24 @@ class Session {
       walk_to(step.target);
       look_around();
     }
-    outcome.believed_pose = tracker_.pose();
-    outcome.uncertainty = tracker_.uncertainty();
     std::vector<cv::Vec3b> samples;
     const std::size_t pooled_before = white_pool_.size();
-    const std::optional<Gaze> gaze = choose_gaze(field_, intrinsics_, options_.head_geometry, tracker_.pose(),
-                                                 tracker_.uncertainty(), step.color, result_.colors, options_.gaze);
-    if (!gaze) {
-      outcome.rejection = Rejection::NotInView;
-      outcome.message = std::string("no ") + std::string(color::name_of(step.color)) + " band can be brought into view";
-    } else {
+    for (int look = 0; look <= options_.max_relooks && samples.size() < options_.extraction.min_pixels; ++look) {
+      // A look whose every frame was rejected was taken from a wrong belief (a known band not where it was
+      // predicted): look around once more, so the tracker corrects it, and look again.
+      if (look > 0) look_around();
+      const std::optional<Gaze> gaze = choose_gaze(field_, intrinsics_, options_.head_geometry, tracker_.pose(),
+                                                   tracker_.uncertainty(), step.color, result_.colors, options_.gaze);
+      if (!gaze) {
+        outcome.rejection = Rejection::NotInView;
+        outcome.message = std::string("no ") + std::string(color::name_of(step.color)) + " band can be brought into view";
+        break;
+      }
       settle_head(gaze->head);
       for (int i = 0; i < options_.frames_per_look; ++i) sample_frame(step.color, outcome, samples);
     }
+    outcome.believed_pose = tracker_.pose();
+    outcome.uncertainty = tracker_.uncertainty();
     refit_white(pooled_before);
     finish(outcome, samples);
   }

@@ -64,6 +64,7 @@ struct SessionOptions {
   // than this from the target, it walks there again from its corrected belief (at most this many times).
   int max_corrective_walks = 2;
   double arrival_tolerance_mm = 150, arrival_tolerance_rad = 0.17;
+  int max_relooks = 1;  // looks again after looking around when a look gave too few samples
   // Each planned pose's frames also add white (lines, poles) to the scanned white samples, and white is refitted
   // on them all, when the extraction needed at most this margin (the pose was known well there).
   int max_pooled_white_margin_px = 4;
@@ -71,6 +72,9 @@ struct SessionOptions {
   // challenge configurations, scans of 1649 and 12253 samples gave 99.7-100% white recall on their own and
   // 83-98% after pooled refits; scans of 139 and 412 gave 61-83% alone and 86-98% pooled).
   std::size_t trusted_scanned_white_samples = 1000;
+  // A start scan that gives too few white samples to learn white turns the body in place to the best of this many
+  // evenly spaced headings (by the lines the structure predicts the scan sees there) and scans again; 0 or 1: no turn.
+  int line_scan_headings = 8;
   world::HeadAngles walking_head{0.0, -0.1};
   std::size_t max_illumination_histograms = 50;  // a uniform sample of all the session's frames
   world::HeadGeometry head_geometry;

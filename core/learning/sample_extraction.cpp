@@ -28,6 +28,7 @@ std::string_view name_of(Rejection rejection) {
     case Rejection::TooFewPixels: return "too_few_pixels";
     case Rejection::Occluded: return "occluded";
     case Rejection::TooSpread: return "too_spread";
+    case Rejection::Unanchored: return "unanchored";
   }
   return "unknown";
 }
@@ -76,8 +77,10 @@ std::string describe(const world::FieldStructure& field, const Surface& surface)
 }
 
 // How the region was registered, for the messages.
-const char* registration_tag(const ExtractionResult& result) {
-  return result.anchored ? " (anchored)" : result.blob_registered ? " (own blob)" : result.view_registered ? " (registered)" : "";
+std::string registration_tag(const ExtractionResult& result) {
+  std::string how = result.anchored ? "anchored" : result.blob_registered ? "own blob" : result.view_registered ? "registered" : "";
+  if (result.found_by_carpet) how += how.empty() ? "found by the carpet" : ", found by the carpet";
+  return how.empty() ? "" : " (" + how + ")";
 }
 
 std::vector<Surface> surfaces_of_color(const world::FieldStructure& field, FieldColor color) {
@@ -152,10 +155,17 @@ internal::AnchorOptions anchor_options(const ExtractionOptions& options) {
   return {options.anchor_search_px, options.min_anchor_pixels, options.min_anchor_scale, options.max_anchor_scale};
 }
 
+struct AnchorSearch {
+  std::optional<internal::Registration> registration;
+  // A band of the same object, of a known color, predicted large enough in view to anchor, when none anchored.
+  std::optional<FieldColor> missing;
+};
+
 // Registers the predicted region by the first band of the same object whose color is known and which the
 // current map finds beside it.
-std::optional<internal::Registration> anchor_region(const Context& context, const Surface& surface) {
-  if (surface.kind != SurfaceKind::ObjectPart || context.classified.empty()) return std::nullopt;
+AnchorSearch anchor_region(const Context& context, const Surface& surface) {
+  AnchorSearch search;
+  if (surface.kind != SurfaceKind::ObjectPart || context.classified.empty()) return search;
   const world::FieldObject& object = context.field.objects.at(static_cast<std::size_t>(surface.object));
   for (std::size_t band = 0; band < object.bands.size(); ++band) {
     const FieldColor anchor_color = object.bands[band].color;
@@ -164,10 +174,14 @@ std::optional<internal::Registration> anchor_region(const Context& context, cons
     const cv::Mat1b predicted = context.predicted.mask_of(Surface::part(surface.object, static_cast<int>(band)));
     cv::Mat1b observed;
     cv::compare(context.classified, *label, observed, cv::CMP_EQ);
-    if (auto registration = internal::register_by_anchor(predicted, observed, anchor_options(context.options)))
-      return registration;
+    search.registration = internal::register_by_anchor(predicted, observed, anchor_options(context.options));
+    if (search.registration) {
+      search.missing.reset();
+      return search;
+    }
+    if (cv::countNonZero(predicted) >= context.options.min_anchor_pixels) search.missing = anchor_color;
   }
-  return std::nullopt;
+  return search;
 }
 
 // Pixels the current map does not give a known color other than the target's (255); all of them without a map.
@@ -213,6 +227,26 @@ std::optional<cv::Point> register_view(const Context& context, const cv::Mat1b& 
   return internal::register_view(predicted, observed, cv::boundingRect(region), options);
 }
 
+// Lines too thin for the margin pose error needs, found by the known carpet around them instead: the predicted
+// lines grown by that margin, less every pixel of a known color (their edges, which mix in the carpet, eroded by
+// the exact-pose margin), within the carpet's interior (away from its edge and from objects by the same margin,
+// so that a misplaced prediction cannot reach the wall or an object). Nothing when the carpet is not known.
+std::optional<cv::Mat1b> lines_found_by_carpet(const Context& context, const cv::Mat1b& predicted, int margin_x,
+                                               int margin_y, const cv::Mat1b& allowed) {
+  if (context.classified.empty() || !context.known[color::label_of(FieldColor::Green)]) return std::nullopt;
+  const cv::Mat reach = cv::getStructuringElement(cv::MORPH_RECT, {2 * margin_x + 1, 2 * margin_y + 1});
+  cv::Mat1b near_lines, carpet_interior, unknown;
+  cv::dilate(predicted, near_lines, reach);
+  cv::bitwise_or(context.predicted.mask_of(Surface::carpet()), context.predicted.mask_of(Surface::line()), carpet_interior);
+  cv::erode(carpet_interior, carpet_interior, reach);
+  const int edge = context.options.margin_px;
+  cv::erode(allowed, unknown, cv::getStructuringElement(cv::MORPH_RECT, {2 * edge + 1, 2 * edge + 1}));
+  cv::Mat1b found;
+  cv::bitwise_and(near_lines, carpet_interior, found);
+  cv::bitwise_and(found, unknown, found);
+  return found;
+}
+
 ExtractionResult sample_surface(const Context& context, const Surface& surface) {
   const ExtractionOptions& options = context.options;
   ExtractionResult result;
@@ -247,12 +281,22 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
     result.anchor_shift = registration.shift({box.x + 0.5 * box.width, box.y + 0.5 * box.height});
     region = internal::apply_registration(region, registration);
   };
-  if (const auto registration = anchor_region(context, surface)) {
+  const AnchorSearch anchor = anchor_region(context, surface);
+  if (anchor.registration) {
     result.anchored = true;
-    take_registration(*registration);
+    take_registration(*anchor.registration);
   } else if (const auto own = register_by_own_blob(context, surface, region, allowed)) {
     result.blob_registered = true;
     take_registration(*own);
+  } else if (anchor.missing) {
+    // The known band should be in view beside it and is not where the pose puts it: the pose is off by more than
+    // the anchor search, and the view registration would slide the region onto whatever unknown lies there
+    // (a pink band's region slid onto the carpet's shadow, chroma sd 7, recall 0).
+    result.rejection = Rejection::Unanchored;
+    result.message = name + ": its known " + std::string(color::name_of(*anchor.missing)) +
+                     " band is predicted in view but not found near its prediction; the view is misplaced";
+    result.mask = region;
+    return result;
   } else {
     PoseUncertainty residual = context.view.uncertainty;
     if (const auto shift = register_view(context, region); shift) {
@@ -281,8 +325,14 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
   }
   result.margin_x_px = margin_x;
   result.margin_y_px = margin_y;
+  const cv::Mat1b registered = region.clone();
   if (margin_x > 0 || margin_y > 0)
     cv::erode(region, region, cv::getStructuringElement(cv::MORPH_RECT, {2 * margin_x + 1, 2 * margin_y + 1}));
+  if (surface.kind == SurfaceKind::Line && cv::countNonZero(region) < static_cast<int>(options.min_pixels))
+    if (std::optional<cv::Mat1b> found = lines_found_by_carpet(context, registered, margin_x, margin_y, allowed)) {
+      result.found_by_carpet = true;
+      region = std::move(*found);
+    }
 
   // Pixels the current map already gives another known color are not samples of this one.
   if (!context.classified.empty()) {
@@ -317,8 +367,9 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
     for (int u = 0; u < region.cols; ++u)
       if (region(v, u)) samples.push_back(context.frame(v, u));
   std::ostringstream message;
-  message << name << registration_tag(result) << ": " << samples.size() << " of "
-          << result.predicted_pixels << " predicted pixels after a " << margin_x << "x" << margin_y << " px margin";
+  message << name << registration_tag(result) << ": " << samples.size() << " of " << result.predicted_pixels
+          << " predicted pixels " << (result.found_by_carpet ? "within a " : "after a ") << margin_x << "x" << margin_y
+          << (result.found_by_carpet ? " px reach" : " px margin");
   if (samples.size() < options.min_pixels) {
     result.rejection = Rejection::TooFewPixels;
     message << ", fewer than " << options.min_pixels;

@@ -26,6 +26,7 @@ enum class Rejection {
   TooFewPixels,  // the region left after the margin and the known colors is too small (far away, pose too unsure)
   Occluded,      // another known object stands in front of too much of it
   TooSpread,     // the pixels are too spread for one surface (an unknown occluder or mis-registration)
+  Unanchored,    // a known band of the same object is predicted in view but not found near its prediction
 };
 std::string_view name_of(Rejection rejection);
 
@@ -81,6 +82,7 @@ struct ExtractionResult {
   bool anchored = false;                // a known band of the same object registered the region
   bool blob_registered = false;         // else the part's own blob did
   bool view_registered = false;         // else the known colors around it did (carpet, lines, known objects)
+  bool found_by_carpet = false;         // lines too thin for the margin: the pixels near them the carpet is not
   cv::Point2d anchor_shift{0, 0};       // pixels any of them moved the predicted region by
   int margin_x_px = 0, margin_y_px = 0;  // the erosion used
   double occluded_share = 0;            // of the part's silhouette hidden by other objects

@@ -132,6 +132,43 @@ TEST(ExtractSamples, WithPoseErrorAPartIsRegisteredByItsOwnBlob) {
   }
 }
 
+TEST(ExtractSamples, APinkBandWhoseKnownNeighbourIsNotWherePredictedIsUnanchoredNotSlidElsewhere) {
+  // 20° of heading moves the beacon ~70 px at 0.8 m, past the anchor search; the view registration by the carpet
+  // would slide the band onto whatever unknown lies there, so the extraction refuses instead.
+  const color::ColorMap knows_yellow_green = test::map_knowing({FieldColor::Yellow, FieldColor::Green});
+  const Shot shot(kNearBeacon, {}, 2);
+  for (double degrees : {-20.0, 20.0}) {
+    const ExtractionResult result =
+        extract_color_samples(shot.field, kErs7, shot.believed({0, 0, world::deg_to_rad(degrees)}, kUncertain),
+                              shot.frame, FieldColor::Pink, &knows_yellow_green);
+    EXPECT_EQ(result.rejection, Rejection::Unanchored) << result.message;
+    EXPECT_FALSE(result.view_registered);
+    EXPECT_TRUE(result.samples.empty());
+  }
+}
+
+TEST(ExtractSamples, LinesTooThinForThePoseErrorsMarginAreFoundByTheKnownCarpet) {
+  // 100 mm of position error moves a line 0.5-1 m ahead by more than its width; the margin would erase it. With
+  // the carpet known, the pixels near the predicted lines that are not carpet are the lines.
+  const color::ColorMap knows_green = test::map_knowing({FieldColor::Green});
+  const Shot shot({-900, 0, 0}, {0, -0.4}, 5);
+  std::size_t found = 0;
+  for (const world::Pose2D& error : pose_errors()) {
+    const ExtractionResult result = extract_color_samples(shot.field, kErs7, shot.believed(error, kUncertain),
+                                                          shot.frame, FieldColor::White, &knows_green);
+    if (!result.ok()) continue;
+    // The test map's carpet is its nominal color and noise alone; the noise's tail it leaves unclassified is the
+    // up to 2% that is not line.
+    EXPECT_GE(purity(result.mask, shot.truth, FieldColor::White), 0.98) << result.message;
+    found += result.found_by_carpet;
+  }
+  EXPECT_EQ(found, pose_errors().size());
+  // Without the carpet known nothing locates them, and the margin leaves too little.
+  const ExtractionResult unknown_carpet = extract_color_samples(shot.field, kErs7, shot.believed(pose_errors()[0], kUncertain),
+                                                                shot.frame, FieldColor::White, nullptr);
+  EXPECT_FALSE(unknown_carpet.ok()) << unknown_carpet.message;
+}
+
 TEST(ExtractSamples, PixelsOfAKnownColorAreNeverSamples) {
   // Without anchoring (disabled) and a pose error that slides the pink prediction onto the yellow band,
   // the known yellow pixels are left out.

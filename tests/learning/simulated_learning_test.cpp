@@ -3,12 +3,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/color/evaluation.hpp"
+#include "core/learning/known_color_tracker.hpp"
 #include "core/learning/learning_session.hpp"
 #include "core/learning/structure_view.hpp"
 #include "robot/scenario/scenario.hpp"
@@ -184,6 +188,63 @@ TEST(SimulatedLearning, AWalkThatFellShortIsWalkedAgainFromTheCorrectedBelief) {
   const double open_loop = distance_left(0);
   EXPECT_NEAR(open_loop, (1 - ShortWalkingRobot::kCovered) * way, 0.1 * way);
   EXPECT_LE(distance_left(SessionOptions{}.max_corrective_walks), SessionOptions{}.arrival_tolerance_mm);
+}
+
+// Line pixels the start scan's head poses are predicted to see at `body` after the extraction's margin.
+int scanned_line_pixels(const world::FieldStructure& field, const world::Pose2D& body, const SessionOptions& options) {
+  const int margin = options.extraction.margin_px;
+  int pixels = 0;
+  for (double tilt : options.scan_tilts_rad)
+    for (double pan : options.scan_pans_rad) {
+      cv::Mat1b lines = render_structure(field, world::CameraIntrinsics{},
+                                         world::camera_pose(body, {pan, tilt}, {}, options.head_geometry))
+                            .mask_of(Surface::line());
+      cv::erode(lines, lines, cv::getStructuringElement(cv::MORPH_RECT, {2 * margin + 1, 2 * margin + 1}));
+      pixels += cv::countNonZero(lines);
+    }
+  return pixels;
+}
+
+TEST(SimulatedLearning, AStartThatSeesNoLineTurnsInPlaceAndLearnsWhite) {
+  // challenge-5's start 5 faces the empty -x half: every line the head can reach is too thin after the margin.
+  const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/challenge-5.json");
+  sim::SimulatedRobotOptions robot_options;
+  robot_options.start_pose_index = 5;
+  const world::Pose2D start = scene.start_poses.at(robot_options.start_pose_index);
+  ASSERT_EQ(scanned_line_pixels(scene.field, start, SessionOptions{}), 0);
+  auto white_scan = [&](int line_scan_headings) {
+    sim::SimulatedRobot robot(scene, robot_options);
+    std::mt19937_64 rng(3), filter_rng(4);
+    KnownColorTracker tracker(robot, scene.field, filter_rng);
+    SessionOptions options;
+    options.line_scan_headings = line_scan_headings;
+    const SessionResult result = run_learning_session(robot, scene.field, start, {}, tracker, options, rng);
+    return std::pair{result.steps.at(1), result};
+  };
+  EXPECT_FALSE(white_scan(0).first.learned);
+  const auto [white, session] = white_scan(SessionOptions{}.line_scan_headings);
+  ASSERT_TRUE(white.learned) << white.message << " sd " << white.uncertainty.position_mm << " mm " << world::rad_to_deg(white.uncertainty.heading_rad) << " deg";
+  // It turned in place: the heading changed by a multiple of 45° (give or take the gait), the position did not.
+  const double turned = world::normalize_angle(white.believed_pose.theta - start.theta);
+  EXPECT_GT(std::abs(turned), world::deg_to_rad(30));
+  EXPECT_NEAR(std::remainder(turned, std::numbers::pi / 4), 0, world::deg_to_rad(10));
+  EXPECT_LT(std::hypot(white.believed_pose.x - start.x, white.believed_pose.y - start.y), 100);
+  EXPECT_GT(scanned_line_pixels(scene.field, white.believed_pose, SessionOptions{}), 30);
+
+  sim::FrameSimulator simulator(scene);
+  std::vector<color::LabelledFrame> frames;
+  sim::SimulatedFrame frame;
+  std::mt19937_64 rng(98);
+  for (const world::CameraPose& camera : looking_poses(scene.field, 20, 98)) {
+    simulator.render(camera, scene.lighting.at(0), rng, frame);
+    frames.push_back({frame.image.clone(), frame.labels.clone()});
+  }
+  const std::vector<std::string> names(color::kFieldColorNames.begin(), color::kFieldColorNames.end());
+  const color::SegmentationScore score = color::evaluate_segmentation(*session.colors.map(), frames, names);
+  const color::LabelScore& white_score = score.per_label[color::label_of(FieldColor::White)];
+  std::cout << white.message << "; recall " << white_score.recall() << ", precision " << white_score.precision() << "\n";
+  EXPECT_GE(white_score.recall(), 0.9);
+  EXPECT_GE(white_score.precision(), 0.9);
 }
 
 }  // namespace
