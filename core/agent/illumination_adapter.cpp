@@ -62,6 +62,7 @@ const char* adaptation_event_name(AdaptationEventKind kind) {
     case AdaptationEventKind::kNewIllumination: return "new_illumination";
     case AdaptationEventKind::kLearned: return "learned";
     case AdaptationEventKind::kLearningFailed: return "learning_failed";
+    case AdaptationEventKind::kNotConfirmed: return "not_confirmed";
   }
   return "?";
 }
@@ -184,18 +185,65 @@ void IlluminationAdapter::adopt(std::size_t index) {
   map_changed_ = true;
 }
 
-void IlluminationAdapter::test_illumination(const color::YccImage& frame, double time_s) {
+illumination::IlluminationDecision IlluminationAdapter::decide(const color::YccImage& frame) const {
   const illumination::RgPdf pdf = illumination::rg_histogram(frame).pdf();
   std::vector<illumination::RangeTest> tests;
   tests.reserve(known_.size());
   for (const KnownIllumination& known : known_) tests.push_back(known.statistics.test(pdf));
   std::optional<illumination::RangeTest> tracked_test;
   if (tracked_) tracked_test = tracked_->test(pdf);
+  return illumination::decide_illumination(std::move(tests), current_, tracked_test);
+}
 
+void IlluminationAdapter::switch_to(std::size_t index, double time_s, const illumination::IlluminationDecision& decision,
+                                    const char* after) {
+  const std::size_t from = current_;
+  adopt(index);
+  AdaptationEvent event;
+  event.kind = AdaptationEventKind::kSwitch;
+  event.time_s = time_s;
+  event.from = from;
+  event.to = current_;
+  event.message = format("switched from '%s' to '%s'%s (dAvg %.4f within its bound %.4f)", known_[from].name.c_str(),
+                         known_[current_].name.c_str(), after, decision.known[current_].average_distance,
+                         decision.known[current_].upper_bound);
+  events_.push_back(std::move(event));
+}
+
+bool IlluminationAdapter::look_settles_it(std::span<const CameraFrame> views, double time_s, std::string& seen) {
+  for (std::size_t i = 0; i < views.size(); ++i) {
+    const illumination::IlluminationDecision look = decide(views[i].image);
+    seen += format("%s%.3f", i == 0 ? "; the look's views: dAvg " : ", ", look.known[current_].average_distance);
+    if (look.action == IlluminationAction::kSwitch) {
+      switch_to(look.illumination, time_s, look, " after a look around");
+      return true;
+    }
+    if (look.action == IlluminationAction::kNewIllumination) continue;
+    const illumination::RangeTest& in_range = look.action == IlluminationAction::kStayWithTracked
+                                                  ? *look.tracked
+                                                  : look.known[current_];
+    AdaptationEvent event;
+    event.kind = AdaptationEventKind::kNotConfirmed;
+    event.time_s = time_s;
+    event.from = event.to = current_;
+    event.message = format("no new illumination: view %zu of the look around is within range of '%s'%s (dAvg %.4f, "
+                           "bound %.4f), so the tests saw a close-up (dAvg %.4f > bound %.4f)",
+                           i + 1, known_[current_].name.c_str(),
+                           look.action == IlluminationAction::kStayWithTracked ? "'s tracked revision" : "",
+                           in_range.average_distance, in_range.upper_bound,
+                           test_.decision.known[current_].average_distance, test_.decision.known[current_].upper_bound);
+    events_.push_back(std::move(event));
+    test_.acted = false;
+    return true;
+  }
+  return false;
+}
+
+void IlluminationAdapter::test_illumination(const color::YccImage& frame, double time_s) {
   tested_ = true;
   test_.time_s = time_s;
   test_.current = current_;
-  test_.decision = illumination::decide_illumination(std::move(tests), current_, tracked_test);
+  test_.decision = decide(frame);
   test_.acted = false;
   const IlluminationAction action = test_.decision.action;
   if (action == IlluminationAction::kStay || action == IlluminationAction::kStayWithTracked) {
@@ -213,34 +261,32 @@ void IlluminationAdapter::test_illumination(const color::YccImage& frame, double
   if (action == IlluminationAction::kSwitch) switch_candidate_ = test_.decision.illumination;
   test_.agreeing_tests = pending_count_;
   if (pending_count_ < options_.confirm_tests) return;
-  const std::optional<std::size_t> switch_to = switch_candidate_;
+  const std::optional<std::size_t> switch_candidate = switch_candidate_;
   pending_count_ = 0;
   switch_candidate_.reset();
   test_.acted = true;
 
-  const std::size_t from = current_;
-  AdaptationEvent event;
-  event.time_s = time_s;
-  event.from = from;
-  if (switch_to) {
-    adopt(*switch_to);
-    event.kind = AdaptationEventKind::kSwitch;
-    event.to = current_;
-    event.message = format("switched from '%s' to '%s' (dAvg %.4f within its bound %.4f)", known_[from].name.c_str(),
-                           known_[current_].name.c_str(), test_.decision.known[current_].average_distance,
-                           test_.decision.known[current_].upper_bound);
-    events_.push_back(std::move(event));
+  if (switch_candidate) {
+    switch_to(*switch_candidate, time_s, test_.decision, "");
     return;
   }
   if (reported_unlearned_) return;  // already tried since the light last matched
+  const std::vector<CameraFrame> look = learner_ ? learner_->confirmation_views(time_s) : std::vector<CameraFrame>{};
+  const double decided_s = look.empty() ? time_s : look.back().time_s;  // the robot's time once it has looked
+  std::string seen;
+  if (look_settles_it(look, decided_s, seen)) return;
+  const std::size_t from = current_;
+  AdaptationEvent event;
+  event.time_s = decided_s;
+  event.from = from;
   event.kind = AdaptationEventKind::kNewIllumination;
   event.to = from;
   event.message = format("the light matches no known illumination (dAvg %.4f > bound %.4f of '%s')",
                          test_.decision.known[from].average_distance, test_.decision.known[from].upper_bound,
-                         known_[from].name.c_str());
+                         known_[from].name.c_str()) + seen;
   events_.push_back(event);
   std::optional<KnownIllumination> learned =
-      learner_ ? learner_->learn_new_illumination(time_s, known_.size()) : std::nullopt;
+      learner_ ? learner_->learn_new_illumination(decided_s, known_.size()) : std::nullopt;
   if (!learned) {
     reported_unlearned_ = true;
     event.kind = AdaptationEventKind::kLearningFailed;

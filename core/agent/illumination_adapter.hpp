@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/agent/minor_change.hpp"
+#include "core/agent/robot.hpp"
 #include "core/color/color_map.hpp"
 #include "core/illumination/illumination_decision.hpp"
 #include "core/illumination/illumination_model.hpp"
@@ -50,7 +51,8 @@ struct IlluminationAdapterOptions {
   double test_period_s = 0.5;  // time_th of Algorithm 1
   // A switch or a new illumination is acted on only after this many consecutive tests find the light out of
   // the current one's range (the paper's "additional time being used to ensure that a change in illumination
-  // did occur"); a known light that fitted any of them is switched to rather than a new one learned.
+  // did occur"); a known light that fitted any of them is switched to rather than a new one learned. A new one
+  // is then confirmed by the learner's look (IlluminationLearner::confirmation_views) before it is learned.
   int confirm_tests = 2;
   MinorChangeOptions minor;
   GaussianMergeCovariance gaussian_covariance = GaussianMergeCovariance::kMomentMatched;
@@ -68,6 +70,7 @@ enum class AdaptationEventKind {
   kNewIllumination,    // confirmed: the light matches no known illumination
   kLearned,            // a new illumination was learned and is in use
   kLearningFailed,     // the learner could not learn it (or there is none); the map in use stays
+  kNotConfirmed,       // the tests asked for a new illumination, a view of the look was within the current range
 };
 
 const char* adaptation_event_name(AdaptationEventKind kind);
@@ -105,6 +108,12 @@ class IlluminationLearner {
   virtual ~IlluminationLearner() = default;
   // nullopt when learning failed; `index` is the number the new illumination will get.
   virtual std::optional<KnownIllumination> learn_new_illumination(double time_s, std::size_t index) = 0;
+  // Called when the tests confirmed a new illumination, before learning it: frames of other views from where
+  // the robot stands (confirmation_look()), each tested as the 0.5 s tests are; the events then carry the
+  // last view's time. A view within range of the light in use (or Ê) means the tests saw a close-up of a
+  // landmark, not another lamp: nothing is learned (kNotConfirmed). A view within another known light's range
+  // switches to it. Empty (the default): the tests decide alone.
+  virtual std::vector<CameraFrame> confirmation_views(double /*time_s*/) { return {}; }
 };
 
 // Not thread-safe. The map() reference stays valid (same object) for the adapter's life; its contents change
@@ -136,7 +145,13 @@ class IlluminationAdapter {
   std::size_t minor_updates() const { return minor_updates_; }
 
  private:
+  illumination::IlluminationDecision decide(const color::YccImage& frame) const;
   void test_illumination(const color::YccImage& frame, double time_s);
+  // The learner's look before a new illumination is learned; true when it settled the change (events added).
+  // `seen` gets the views' dAvg against the current light, for the new illumination's message.
+  bool look_settles_it(std::span<const CameraFrame> views, double time_s, std::string& seen);
+  void switch_to(std::size_t index, double time_s, const illumination::IlluminationDecision& decision,
+                 const char* after);
   void adopt(std::size_t index);
   bool in_range_of_map_in_use(const color::YccImage& frame) const;
 

@@ -173,6 +173,17 @@ class RobotLoop::Run final : public LearningObserver {
     return !loop_.stop_requested_;
   }
 
+  void on_look_frame(const agent::CameraFrame& frame) override {
+    apply_commands(true);
+    ++look_frames_;
+    auto snapshot = frame_snapshot(frame, nullptr, nullptr, localizer_.estimate(), localizer_.filter());
+    snapshot->color_map = published_map_;
+    snapshot->color_map_origin = map_origin();
+    snapshot->stage_times.capture_ms = 1e3 * timed_robot_.last_capture_s();
+    publish(std::move(snapshot));
+    if (paced_) pacer_.wait_for(frame.time_s, loop_.stop_requested_);
+  }
+
   void on_step(const learning::StepOutcome& outcome, std::size_t total_steps) override {
     ++learning_steps_done_;
     learning_map_dirty_ = learning_map_dirty_ || outcome.learned;
@@ -230,7 +241,7 @@ class RobotLoop::Run final : public LearningObserver {
         1e3 * seconds_between(step_start, step_end) - snapshot->stage_times.capture_ms;
 
     const auto illumination_start = Clock::now();
-    const std::size_t sessions_before = sessions_;
+    const std::size_t sessions_before = sessions_, look_frames_before = look_frames_;
     if (adapter_) {
       // Algorithm 1 after the frame; its new-illumination branch runs a learning session in here.
       const agent::AdaptationStep adapted =
@@ -238,7 +249,8 @@ class RobotLoop::Run final : public LearningObserver {
       handle_adaptation(adapted, frame.time_s);
     }
     store_revision_when_due(frame.time_s);
-    if (sessions_ != sessions_before) return;  // this frame is older than the session's, which were streamed
+    // This frame is older than those of a session or a look, which were streamed.
+    if (sessions_ != sessions_before || look_frames_ != look_frames_before) return;
 
     snapshot->illumination_test = last_test_;
     snapshot->color_map = published_map_;
@@ -523,7 +535,8 @@ class RobotLoop::Run final : public LearningObserver {
           minor_updates_ = 0;
           store_pending_revision();
           break;
-        case agent::AdaptationEventKind::kNewIllumination: break;
+        case agent::AdaptationEventKind::kNewIllumination:
+        case agent::AdaptationEventKind::kNotConfirmed: break;
         case agent::AdaptationEventKind::kLearned:
           minor_updates_ = 0;
           store_pending_revision();
@@ -625,6 +638,7 @@ class RobotLoop::Run final : public LearningObserver {
   std::size_t learning_steps_done_ = 0;
   bool learning_map_dirty_ = false;
   std::size_t sessions_ = 0;
+  std::size_t look_frames_ = 0;  // frames of the looks that confirm a new illumination
   std::uint64_t sequence_ = 0;
 };
 

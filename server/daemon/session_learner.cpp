@@ -62,7 +62,14 @@ SessionLearner::SessionLearner(agent::LocalizingRobot& localizer, const Learning
       options_(options),
       min_interval_s_(min_interval_s),
       rng_(rng),
-      observer_(observer) {}
+      observer_(observer) {
+  look_.tilt_rad = options.localize_tilt_rad;
+}
+
+std::vector<agent::CameraFrame> SessionLearner::confirmation_views(double /*time_s*/) {
+  return agent::confirmation_look(localizer_.robot(), look_,
+                                  [&](const agent::CameraFrame& frame) { observer_.on_look_frame(frame); });
+}
 
 std::optional<agent::KnownIllumination> SessionLearner::learn_new_illumination(double time_s, std::size_t index) {
   if (last_ended_s_ && time_s - *last_ended_s_ < min_interval_s_) {

@@ -7,7 +7,9 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <vector>
 
+#include "core/agent/confirmation_look.hpp"
 #include "core/agent/illumination_adapter.hpp"
 #include "core/agent/localizing_robot.hpp"
 #include "core/learning/known_color_tracker.hpp"
@@ -28,6 +30,8 @@ class LearningObserver {
   virtual bool on_frame(const agent::CameraFrame& frame, const color::ColorMap* known,
                         const learning::KnownColorTracker& session) = 0;
   virtual void on_step(const learning::StepOutcome& outcome, std::size_t total_steps) = 0;
+  // After each frame of the look that confirms a new illumination (agent::confirmation_look).
+  virtual void on_look_frame(const agent::CameraFrame& frame) = 0;
 };
 
 // How a session went, for the job's result line and the event log.
@@ -46,6 +50,9 @@ class SessionLearner final : public agent::IlluminationLearner {
                  LearningObserver& observer);
 
   std::optional<agent::KnownIllumination> learn_new_illumination(double time_s, std::size_t index) override;
+  // The look before a new illumination is learned (agent::confirmation_look at the session's look-around tilt);
+  // its frames go to the observer's on_look_frame().
+  std::vector<agent::CameraFrame> confirmation_views(double time_s) override;
   // A session from where the robot believes it stands; the result is named `name`.
   std::optional<agent::KnownIllumination> learn(const std::string& name);
 
@@ -55,6 +62,7 @@ class SessionLearner final : public agent::IlluminationLearner {
   agent::LocalizingRobot& localizer_;
   const LearningPlanner& planner_;
   learning::SessionOptions options_;
+  agent::ConfirmationLookOptions look_;
   double min_interval_s_;
   std::optional<double> last_ended_s_;
   std::mt19937_64& rng_;

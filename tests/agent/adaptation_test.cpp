@@ -322,6 +322,94 @@ TEST(IlluminationAdapter, WithoutALearnerANewLightIsReportedOnce) {
   EXPECT_EQ(adapter.known().size(), 1u);
 }
 
+// The robot's look before learning sees the lamp that lights the field: `pink` and `green` paint its two views,
+// taken 0.1 and 0.2 s after the confirming test.
+class LookingLearner final : public IlluminationLearner {
+ public:
+  LookingLearner(KnownIllumination learned, const Eigen::Vector3d& pink, const Eigen::Vector3d& green)
+      : learned_(std::move(learned)), pink_(pink), green_(green) {}
+  std::vector<CameraFrame> confirmation_views(double time_s) override {
+    look_times_s.push_back(time_s);
+    return {{paint(pink_, green_, rng_), time_s + 0.1, {}, 0}, {paint(pink_, green_, rng_), time_s + 0.2, {}, 1}};
+  }
+  std::optional<KnownIllumination> learn_new_illumination(double time_s, std::size_t) override {
+    learn_times_s.push_back(time_s);
+    return learned_;
+  }
+  std::vector<double> look_times_s, learn_times_s;
+
+ private:
+  KnownIllumination learned_;
+  Eigen::Vector3d pink_, green_;
+  std::mt19937_64 rng_{11};
+};
+
+IlluminationAdapterOptions major_only() {
+  IlluminationAdapterOptions options;
+  options.mode = AdaptMode::Major;
+  options.confirm_tests = 2;
+  return options;
+}
+
+// A close-up: 6 tests (0.0 .. 2.5 s) see C's chromaticities while the lamp is still A's, as a goal filling the
+// view does. Every second test confirms (2 agreeing tests), the look beside it is within A's range, and the
+// count starts again: 3 looks at 0.5, 1.5, 2.5 s, none learns.
+TEST(IlluminationAdapter, ACloseUpUnderTheSameLampIsNotLearned) {
+  const Eigen::Vector3d pink_c{170, 165, 160}, green_c{120, 140, 70};
+  LookingLearner learner(known_illumination("C", pink_c, green_c, 3), kPink, kGreen);
+  IlluminationAdapter adapter({known_illumination("A", kPink, kGreen, 1)}, 0, major_only(), &learner);
+  std::mt19937_64 rng(12);
+  const MajorRun run = run_frames(adapter, pink_c, green_c, 0, 2.9, rng);
+  EXPECT_EQ(run.tests, 6);
+  ASSERT_EQ(learner.look_times_s.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_NEAR(learner.look_times_s[i], 0.5 + 1.0 * static_cast<double>(i), 1e-9);
+  ASSERT_EQ(run.events.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(run.events[i].kind, AdaptationEventKind::kNotConfirmed);
+    EXPECT_NEAR(run.events[i].time_s, learner.look_times_s[i] + 0.2, 1e-9);  // decided once the look is done
+  }
+  EXPECT_TRUE(learner.learn_times_s.empty());
+  EXPECT_EQ(adapter.known().size(), 1u);
+  EXPECT_EQ(adapter.current(), 0u);
+}
+
+// A lamp step to C: the tests at 0.0 and 0.5 s agree, the look is out of A's range too, and C is learned at the
+// confirming test, decided 0.2 s later when the look is done.
+TEST(IlluminationAdapter, ALampStepIsLearnedAtTheConfirmingTest) {
+  const Eigen::Vector3d pink_c{170, 165, 160}, green_c{120, 140, 70};
+  LookingLearner learner(known_illumination("C", pink_c, green_c, 3), pink_c, green_c);
+  IlluminationAdapter adapter({known_illumination("A", kPink, kGreen, 1)}, 0, major_only(), &learner);
+  std::mt19937_64 rng(13);
+  const MajorRun run = run_frames(adapter, pink_c, green_c, 0, 2, rng);
+  ASSERT_EQ(learner.look_times_s.size(), 1u);
+  EXPECT_NEAR(learner.look_times_s[0], 0.5, 1e-9);
+  ASSERT_EQ(run.events.size(), 2u);
+  EXPECT_EQ(run.events[0].kind, AdaptationEventKind::kNewIllumination);
+  EXPECT_NEAR(run.events[0].time_s, 0.7, 1e-9);
+  EXPECT_EQ(run.events[1].kind, AdaptationEventKind::kLearned);
+  ASSERT_EQ(learner.learn_times_s.size(), 1u);
+  EXPECT_NEAR(learner.learn_times_s[0], 0.7, 1e-9);
+  EXPECT_EQ(adapter.current(), 1u);
+}
+
+// The tests see C, which no known light fits; the look sees B, a known one: the robot switches to B.
+TEST(IlluminationAdapter, ALookWithinAnotherKnownLightSwitchesToIt) {
+  const Eigen::Vector3d pink_b{120, 110, 210}, green_b{80, 90, 120};
+  const Eigen::Vector3d pink_c{170, 165, 160}, green_c{120, 140, 70};
+  LookingLearner learner(known_illumination("C", pink_c, green_c, 3), pink_b, green_b);
+  IlluminationAdapter adapter(
+      {known_illumination("A", kPink, kGreen, 1), known_illumination("B", pink_b, green_b, 2)}, 0, major_only(),
+      &learner);
+  std::mt19937_64 rng(14);
+  const MajorRun run = run_frames(adapter, pink_c, green_c, 0, 0.9, rng);
+  ASSERT_EQ(run.events.size(), 1u);
+  EXPECT_EQ(run.events[0].kind, AdaptationEventKind::kSwitch);
+  EXPECT_EQ(run.events[0].to, 1u);
+  EXPECT_NEAR(run.events[0].time_s, 0.7, 1e-9);
+  EXPECT_TRUE(learner.learn_times_s.empty());
+  EXPECT_EQ(adapter.current(), 1u);
+}
+
 TEST(IlluminationAdapter, ModesSwitchTheHalvesOff) {
   const Eigen::Vector3d pink_c{170, 165, 160}, green_c{120, 140, 70};
   IlluminationAdapterOptions options;

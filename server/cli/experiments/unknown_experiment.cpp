@@ -4,6 +4,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/agent/confirmation_look.hpp"
 #include "core/agent/localizing_robot.hpp"
 #include "core/learning/known_color_tracker.hpp"
 #include "core/learning/structure_plan.hpp"
@@ -59,7 +60,14 @@ class SessionLearner final : public agent::IlluminationLearner {
  public:
   SessionLearner(agent::LocalizingRobot& localizer, const world::FieldStructure& field,
                  const learning::SessionOptions& options, const GlobalPlanner* planner, std::mt19937_64& rng)
-      : localizer_(localizer), field_(field), options_(options), planner_(planner), rng_(rng) {}
+      : localizer_(localizer), field_(field), options_(options), planner_(planner), rng_(rng) {
+    look_.tilt_rad = options.localize_tilt_rad;
+  }
+
+  // As the daemon's learner: a look beside what is in view before a new light is learned.
+  std::vector<agent::CameraFrame> confirmation_views(double /*time_s*/) override {
+    return agent::confirmation_look(localizer_.robot(), look_);
+  }
 
   std::optional<agent::KnownIllumination> learn_new_illumination(double time_s, std::size_t index) override {
     ++calls;
@@ -107,6 +115,7 @@ class SessionLearner final : public agent::IlluminationLearner {
   learning::SessionOptions options_;
   const GlobalPlanner* planner_;
   std::mt19937_64& rng_;
+  agent::ConfirmationLookOptions look_;
 };
 
 double mean_accuracy(const color::ColorMap& map, const std::vector<color::LabelledFrame>& frames) {
@@ -156,7 +165,7 @@ UnknownLightResult run_unknown_light_experiment(const scenario::Scenario& base, 
       result.events.push_back(event);
       if (event.kind == agent::AdaptationEventKind::kNewIllumination && !result.detected) {
         result.detected = true;
-        result.detect_s = time_s - options.change_at_s;
+        result.detect_s = event.time_s - options.change_at_s;  // once the look before learning is done
       }
       if (event.kind == agent::AdaptationEventKind::kLearned) result.learned = true;
       if (event.kind == agent::AdaptationEventKind::kSwitch && time_s >= options.known_returns_at_s) {
