@@ -14,7 +14,7 @@ std::string ConfirmationLookOptions::validation_error() const {
 }
 
 std::vector<CameraFrame> confirmation_look(Robot& robot, const ConfirmationLookOptions& options,
-                                               const std::function<void(const CameraFrame&)>& on_frame) {
+                                          const std::function<void(const CameraFrame&)>& on_frame) {
   if (const std::string error = options.validation_error(); !error.empty())
     throw std::invalid_argument("ConfirmationLookOptions: " + error);
   robot.stop_walking();

@@ -27,6 +27,6 @@ struct ConfirmationLookOptions {
 // (one per pan). `on_frame`, when set, sees every frame taken (the daemon streams and paces them).
 // Throws std::invalid_argument for invalid options; returns fewer views when the camera ends.
 std::vector<CameraFrame> confirmation_look(Robot& robot, const ConfirmationLookOptions& options,
-                                               const std::function<void(const CameraFrame&)>& on_frame = {});
+                                          const std::function<void(const CameraFrame&)>& on_frame = {});
 
 }  // namespace autocolor::agent
