@@ -25,10 +25,10 @@ struct FitOptions {
   // RGB, so in YCbCr it moves along the line from black (0, 128, 128) through the color). A learned model gets
   // this share of the color's distance from black as extra sd along that line, so the map generalises across
   // views: a Gaussian around its mean, a histogram around each of its bins (blur_histogram: else a view 15%
-  // darker falls into empty bins and is not the color at all). Under a light 60° high with 45% ambient a vertical
-  // surface's shaded side is 42% darker than its lit side: at 0.25, 10% of a band's pixels (its shaded side,
-  // not its borders) were unknown to the map.
-  double shading_sd_share = 0.35;
+  // darker falls into empty bins and is not the color at all). 0.35 recalled more of a beacon's shaded side
+  // (42% darker than its lit side under the challenge lights) but made learned maps lose poses in localization
+  // (1.6-1.8x the labelled map's error in Table I): docs/results-table1.md, fifth session.
+  double shading_sd_share = 0.25;
   // The camera's color processing is not linear (gamma, saturation), so other views also drift in chroma a
   // little off that line: this much extra sd (levels) in Cb and Cr.
   double view_chroma_sd = 5;
