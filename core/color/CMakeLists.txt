@@ -11,5 +11,7 @@ autocolor_library(color
     training.cpp
     evaluation.cpp
     display_palette.cpp
+    camera_response.cpp
+    vignetting.cpp
   PUBLIC autocolor::opencv Eigen3::Eigen
   PRIVATE PkgConfig::ZSTD Threads::Threads)

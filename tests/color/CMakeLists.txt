@@ -9,4 +9,5 @@ autocolor_test(color_test
     color_map_serialization_test.cpp
     training_test.cpp
     display_palette_test.cpp
+    vignetting_test.cpp
   DEPS autocolor::color)

@@ -1,0 +1,163 @@
+#include "core/color/vignetting.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace autocolor::color {
+namespace {
+
+// One ring's pixels: a histogram of each channel's RGB code, and their r².
+struct Ring {
+  std::array<std::array<std::size_t, 256>, 3> codes{};
+  std::size_t pixels = 0;
+  double radius2_sum = 0;
+
+  double median_code(int channel) const {
+    const std::size_t half = (pixels + 1) / 2;
+    std::size_t seen = 0;
+    for (std::size_t code = 0; code < 256; ++code) {
+      seen += codes[static_cast<std::size_t>(channel)][code];
+      if (seen >= half) return static_cast<double>(code);
+    }
+    return 255;
+  }
+};
+
+std::string describe(const Vignetting& vignetting, std::size_t pixels, int rings) {
+  char text[160];
+  std::snprintf(text, sizeof text, "corner gain r %.3f, g %.3f, b %.3f from %zu pixels in %d rings",
+                vignetting.corner_gain[0], vignetting.corner_gain[1], vignetting.corner_gain[2], pixels, rings);
+  return text;
+}
+
+}  // namespace
+
+double normalized_radius2(const cv::Size& size, int col, int row) {
+  const double cx = 0.5 * size.width, cy = 0.5 * size.height;
+  const double du = col + 0.5 - cx, dv = row + 0.5 - cy;
+  return (du * du + dv * dv) / (cx * cx + cy * cy);
+}
+
+std::string VignettingEstimateOptions::validation_error() const {
+  if (radius_bins < 2) return "radius_bins must be >= 2";
+  if (min_bins < 2 || min_bins > radius_bins) return "min_bins must lie in [2, radius_bins]";
+  if (!(min_radius2_span >= 0 && min_radius2_span <= 1)) return "min_radius2_span must lie in [0, 1]";
+  if (!(min_corner_gain > 0 && min_corner_gain < max_corner_gain)) return "need 0 < min_corner_gain < max_corner_gain";
+  return {};
+}
+
+VignettingEstimate estimate_vignetting(std::span<const YccImage> frames, std::span<const cv::Mat1b> masks,
+                                       const CameraResponseModel& camera, const VignettingEstimateOptions& options) {
+  if (const std::string error = options.validation_error(); !error.empty())
+    throw std::invalid_argument("VignettingEstimateOptions: " + error);
+  if (frames.size() != masks.size()) throw std::invalid_argument("estimate_vignetting: one mask per frame is needed");
+  std::vector<Ring> rings(static_cast<std::size_t>(options.radius_bins));
+  for (std::size_t f = 0; f < frames.size(); ++f) {
+    const YccImage& frame = frames[f];
+    if (masks[f].size() != frame.size() || frame.size() != frames.front().size())
+      throw std::invalid_argument("estimate_vignetting: frames and masks must share one size");
+    for (int row = 0; row < frame.rows; ++row)
+      for (int col = 0; col < frame.cols; ++col) {
+        if (masks[f](row, col) == 0) continue;
+        const double radius2 = normalized_radius2(frame.size(), col, row);
+        const auto bin = std::min(static_cast<std::size_t>(radius2 * options.radius_bins), rings.size() - 1);
+        const cv::Vec3b& p = frame(row, col);
+        const Rgb rgb = ycc_to_rgb({static_cast<double>(p[0]), static_cast<double>(p[1]), static_cast<double>(p[2])});
+        Ring& ring = rings[bin];
+        ++ring.codes[0][clamp_to_byte(rgb.r)];
+        ++ring.codes[1][clamp_to_byte(rgb.g)];
+        ++ring.codes[2][clamp_to_byte(rgb.b)];
+        ++ring.pixels;
+        ring.radius2_sum += radius2;
+      }
+  }
+
+  // Per usable ring: mean r², pixel count (the weight) and the median's linear signal.
+  std::vector<double> radius2, weight;
+  std::vector<Eigen::Array3d> signal;
+  VignettingEstimate estimate;
+  for (const Ring& ring : rings) {
+    if (ring.pixels < options.min_pixels_per_bin) continue;
+    const LinearSignal median = camera.to_linear(Rgb{ring.median_code(0), ring.median_code(1), ring.median_code(2)});
+    const bool clipped = std::ranges::any_of(median.clipped_low, [](bool b) { return b; }) ||
+                         std::ranges::any_of(median.clipped_high, [](bool b) { return b; });
+    if (clipped) continue;
+    radius2.push_back(ring.radius2_sum / static_cast<double>(ring.pixels));
+    weight.push_back(static_cast<double>(ring.pixels));
+    signal.push_back(median.rgb.cast<double>());
+    estimate.pixels += ring.pixels;
+  }
+  estimate.bins_used = static_cast<int>(radius2.size());
+  if (estimate.bins_used < options.min_bins ||
+      radius2.back() - radius2.front() < options.min_radius2_span) {
+    char text[200];
+    std::snprintf(text, sizeof text, "too little of the surface across the image: %d usable rings (need %d) spanning "
+                  "r² %.2f (need %.2f)", estimate.bins_used, options.min_bins,
+                  radius2.empty() ? 0.0 : radius2.back() - radius2.front(), options.min_radius2_span);
+    estimate.message = text;
+    return estimate;
+  }
+
+  // Weighted least squares of signal = a + b r² per channel, by its 2×2 normal equations; the corner's gain is
+  // (a + b) / a.
+  double w = 0, wx = 0, wxx = 0;
+  Eigen::Array3d ws = Eigen::Array3d::Zero(), wxs = Eigen::Array3d::Zero();
+  for (std::size_t i = 0; i < radius2.size(); ++i) {
+    w += weight[i];
+    wx += weight[i] * radius2[i];
+    wxx += weight[i] * radius2[i] * radius2[i];
+    ws += weight[i] * signal[i];
+    wxs += weight[i] * radius2[i] * signal[i];
+  }
+  const double determinant = w * wxx - wx * wx;  // > 0: the rings span min_radius2_span
+  const Eigen::Array3d centre = (wxx * ws - wx * wxs) / determinant;
+  const Eigen::Array3d slope = (w * wxs - wx * ws) / determinant;
+  Vignetting fitted;
+  fitted.corner_gain = (centre > 0).select((centre + slope) / centre, 0.0);
+  estimate.message = describe(fitted, estimate.pixels, estimate.bins_used);
+  if ((fitted.corner_gain < options.min_corner_gain).any() || (fitted.corner_gain > options.max_corner_gain).any()) {
+    estimate.message = "refused, not a lens's falloff (the surface is not uniform?): " + estimate.message;
+    return estimate;
+  }
+  estimate.ok = true;
+  estimate.vignetting = fitted;
+  return estimate;
+}
+
+VignettingCorrection::VignettingCorrection(const Vignetting& vignetting, const CameraResponseModel& camera,
+                                           const cv::Size& size)
+    : vignetting_(vignetting), camera_(camera), size_(size) {
+  if (size.width < 1 || size.height < 1) throw std::invalid_argument("VignettingCorrection: empty image size");
+  if (!((vignetting.corner_gain > 0).all())) throw std::invalid_argument("VignettingCorrection: corner gains must be > 0");
+  inverse_gain_.resize(static_cast<std::size_t>(size.area()));
+  for (int row = 0; row < size.height; ++row)
+    for (int col = 0; col < size.width; ++col) {
+      const double radius2 = normalized_radius2(size, col, row);
+      Eigen::Array3f& inverse = inverse_gain_[static_cast<std::size_t>(row * size.width + col)];
+      for (int c = 0; c < 3; ++c) inverse[c] = static_cast<float>(1.0 / vignetting.gain(c, radius2));
+    }
+}
+
+void VignettingCorrection::apply(const YccImage& in, YccImage& out) const {
+  if (in.size() != size_) throw std::invalid_argument("VignettingCorrection: the frame's size is not the correction's");
+  out.create(size_);
+  for (int row = 0; row < size_.height; ++row) {
+    const cv::Vec3b* source = in.ptr<cv::Vec3b>(row);
+    cv::Vec3b* target = out.ptr<cv::Vec3b>(row);
+    const Eigen::Array3f* inverse = &inverse_gain_[static_cast<std::size_t>(row * size_.width)];
+    for (int col = 0; col < size_.width; ++col) {
+      LinearSignal signal = camera_.to_linear(source[col]);
+      // A clipped channel's value is only a bound: kept as it is, and delivered clipped again.
+      for (int c = 0; c < 3; ++c) {
+        const auto k = static_cast<std::size_t>(c);
+        if (!signal.clipped_low[k] && !signal.clipped_high[k]) signal.rgb[c] *= inverse[col][c];
+      }
+      target[col] = camera_.to_pixel(signal.rgb, signal.clipped_low, signal.clipped_high);
+    }
+  }
+}
+
+}  // namespace autocolor::color

@@ -1,0 +1,78 @@
+#pragma once
+// The lens's radial falloff (vignetting): per channel, the light a pixel receives falls with its squared
+// distance r² from the image centre (r² = 1 at the corners), differently per channel, so corners come out darker
+// and tinted (the ERS-7's are bluish). A color model is the same at every pixel, so the robot estimates the
+// falloff from one uniform surface it knows it sees (its start scan's carpet) and corrects every frame.
+
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core/mat.hpp>
+
+#include "core/color/camera_response.hpp"
+#include "core/color/ycbcr.hpp"
+
+namespace autocolor::color {
+
+// Gain relative to the centre: 1 - (1 - corner_gain) r², per red, green, blue linear signal.
+struct Vignetting {
+  Eigen::Array3d corner_gain = Eigen::Array3d::Ones();
+
+  double gain(int channel, double radius2) const { return 1.0 - (1.0 - corner_gain[channel]) * radius2; }
+  bool is_identity() const { return (corner_gain == 1.0).all(); }
+};
+
+// Squared distance of pixel (col, row)'s centre from the image centre, 1 at the corners.
+double normalized_radius2(const cv::Size& size, int col, int row);
+
+struct VignettingEstimateOptions {
+  int radius_bins = 8;                   // rings of equal width in r²
+  std::size_t min_pixels_per_bin = 200;  // a ring with fewer surface pixels is not used
+  int min_bins = 4;                      // usable rings needed for a fit
+  double min_radius2_span = 0.5;         // between the innermost and outermost usable ring
+  // A lens darkens; an estimate outside this range is refused as the surface not being uniform.
+  double min_corner_gain = 0.1, max_corner_gain = 1.2;
+
+  std::string validation_error() const;  // empty when valid
+};
+
+struct VignettingEstimate {
+  bool ok = false;
+  Vignetting vignetting;  // identity unless ok
+  std::string message;    // what the fit found, or why there is none
+  std::size_t pixels = 0;
+  int bins_used = 0;
+};
+
+// Fits each channel's linear signal over the pixels `masks` mark (255; one uniform surface, e.g. the carpet) in
+// `frames`, ring by ring: a ring's median code per channel (robust to shadows and things standing on the
+// surface, and to clipping while less than half the ring is clipped), taken back through the camera's response,
+// then a weighted least-squares line in r². Rings whose median is clipped in some channel are left out.
+// Frames and masks must pair up and share one size (std::invalid_argument otherwise).
+VignettingEstimate estimate_vignetting(std::span<const YccImage> frames, std::span<const cv::Mat1b> masks,
+                                       const CameraResponseModel& camera, const VignettingEstimateOptions& options = {});
+
+// Undoes a vignetting frame by frame, for one image size: per pixel, back to linear signals, divided by the
+// gain there, and through the camera's response again. A channel the camera clipped stays clipped: it carries
+// only a bound, and dividing that by a corner's gain would invent color (a blue goal's red clipped at 0).
+class VignettingCorrection {
+ public:
+  VignettingCorrection(const Vignetting& vignetting, const CameraResponseModel& camera, const cv::Size& size);
+
+  // `out` gets the corrected `in` (same size as the correction's, else std::invalid_argument); allocates nothing
+  // once `out` has that size. `in` and `out` may be the same image.
+  void apply(const YccImage& in, YccImage& out) const;
+
+  const Vignetting& vignetting() const { return vignetting_; }
+
+ private:
+  Vignetting vignetting_;
+  CameraResponseModel camera_;
+  cv::Size size_;
+  std::vector<Eigen::Array3f> inverse_gain_;  // per pixel, row-major
+};
+
+}  // namespace autocolor::color
