@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 namespace autocolor::color {
@@ -26,10 +27,37 @@ struct Ring {
   }
 };
 
-std::string describe(const Vignetting& vignetting, std::size_t pixels, int rings) {
-  char text[160];
-  std::snprintf(text, sizeof text, "corner gain r %.3f, g %.3f, b %.3f from %zu pixels in %d rings",
-                vignetting.corner_gain[0], vignetting.corner_gain[1], vignetting.corner_gain[2], pixels, rings);
+constexpr std::array<const char*, 3> kChannelNames{"red", "green", "blue"};
+
+// One channel's usable rings.
+struct ChannelRings {
+  std::vector<double> radius2, weight, signal;
+
+  bool spans(const VignettingEstimateOptions& options) const {
+    return static_cast<int>(radius2.size()) >= options.min_bins &&
+           radius2.back() - radius2.front() >= options.min_radius2_span;
+  }
+  // Weighted least squares of signal = a + b r², by its 2×2 normal equations; the corner's gain is (a + b) / a.
+  double corner_gain() const {
+    double w = 0, wx = 0, wxx = 0, ws = 0, wxs = 0;
+    for (std::size_t i = 0; i < radius2.size(); ++i) {
+      w += weight[i];
+      wx += weight[i] * radius2[i];
+      wxx += weight[i] * radius2[i] * radius2[i];
+      ws += weight[i] * signal[i];
+      wxs += weight[i] * radius2[i] * signal[i];
+    }
+    const double determinant = w * wxx - wx * wx;  // > 0: the rings span a range of r²
+    const double centre = (wxx * ws - wx * wxs) / determinant, slope = (w * wxs - wx * ws) / determinant;
+    return centre > 0 ? (centre + slope) / centre : 0.0;
+  }
+};
+
+std::string describe(const Vignetting& vignetting, const VignettingEstimate& estimate) {
+  char text[200];
+  std::snprintf(text, sizeof text, "corner gain r %.3f, g %.3f, b %.3f from %zu pixels (rings used %d, %d, %d)",
+                vignetting.corner_gain[0], vignetting.corner_gain[1], vignetting.corner_gain[2], estimate.pixels,
+                estimate.rings_used[0], estimate.rings_used[1], estimate.rings_used[2]);
   return text;
 }
 
@@ -75,49 +103,43 @@ VignettingEstimate estimate_vignetting(std::span<const YccImage> frames, std::sp
       }
   }
 
-  // Per usable ring: mean r², pixel count (the weight) and the median's linear signal.
-  std::vector<double> radius2, weight;
-  std::vector<Eigen::Array3d> signal;
+  // Per channel, its usable rings: mean r², pixel count (the weight) and the ring median's linear signal. A ring
+  // whose median is clipped in a channel tells nothing of that channel (a green carpet's red is at 0 after the
+  // boost), but still of the others.
+  std::array<ChannelRings, 3> channels;
   VignettingEstimate estimate;
   for (const Ring& ring : rings) {
     if (ring.pixels < options.min_pixels_per_bin) continue;
     const LinearSignal median = camera.to_linear(Rgb{ring.median_code(0), ring.median_code(1), ring.median_code(2)});
-    const bool clipped = std::ranges::any_of(median.clipped_low, [](bool b) { return b; }) ||
-                         std::ranges::any_of(median.clipped_high, [](bool b) { return b; });
-    if (clipped) continue;
-    radius2.push_back(ring.radius2_sum / static_cast<double>(ring.pixels));
-    weight.push_back(static_cast<double>(ring.pixels));
-    signal.push_back(median.rgb.cast<double>());
     estimate.pixels += ring.pixels;
+    for (std::size_t c = 0; c < 3; ++c) {
+      if (median.clipped_low[c] || median.clipped_high[c]) continue;
+      channels[c].radius2.push_back(ring.radius2_sum / static_cast<double>(ring.pixels));
+      channels[c].weight.push_back(static_cast<double>(ring.pixels));
+      channels[c].signal.push_back(median.rgb[static_cast<Eigen::Index>(c)]);
+    }
   }
-  estimate.bins_used = static_cast<int>(radius2.size());
-  if (estimate.bins_used < options.min_bins ||
-      radius2.back() - radius2.front() < options.min_radius2_span) {
-    char text[200];
-    std::snprintf(text, sizeof text, "too little of the surface across the image: %d usable rings (need %d) spanning "
-                  "r² %.2f (need %.2f)", estimate.bins_used, options.min_bins,
-                  radius2.empty() ? 0.0 : radius2.back() - radius2.front(), options.min_radius2_span);
-    estimate.message = text;
+  std::array<std::optional<double>, 3> measured;
+  for (std::size_t c = 0; c < 3; ++c) {
+    estimate.rings_used[c] = static_cast<int>(channels[c].radius2.size());
+    if (channels[c].spans(options)) measured[c] = channels[c].corner_gain();
+  }
+  if (!measured[1]) {
+    estimate.message = "too little of the surface across the image: green in " + std::to_string(estimate.rings_used[1]) +
+                       " usable rings, need " + std::to_string(options.min_bins) + " spanning r² " +
+                       std::to_string(options.min_radius2_span).substr(0, 4);
     return estimate;
   }
-
-  // Weighted least squares of signal = a + b r² per channel, by its 2×2 normal equations; the corner's gain is
-  // (a + b) / a.
-  double w = 0, wx = 0, wxx = 0;
-  Eigen::Array3d ws = Eigen::Array3d::Zero(), wxs = Eigen::Array3d::Zero();
-  for (std::size_t i = 0; i < radius2.size(); ++i) {
-    w += weight[i];
-    wx += weight[i] * radius2[i];
-    wxx += weight[i] * radius2[i] * radius2[i];
-    ws += weight[i] * signal[i];
-    wxs += weight[i] * radius2[i] * signal[i];
-  }
-  const double determinant = w * wxx - wx * wx;  // > 0: the rings span min_radius2_span
-  const Eigen::Array3d centre = (wxx * ws - wx * wxs) / determinant;
-  const Eigen::Array3d slope = (w * wxs - wx * ws) / determinant;
+  // The lens's falloff is mostly the same in every channel; a channel the surface cannot show takes green's.
   Vignetting fitted;
-  fitted.corner_gain = (centre > 0).select((centre + slope) / centre, 0.0);
-  estimate.message = describe(fitted, estimate.pixels, estimate.bins_used);
+  std::string unmeasured;
+  for (std::size_t c = 0; c < 3; ++c) {
+    estimate.measured[c] = measured[c].has_value();
+    fitted.corner_gain[static_cast<Eigen::Index>(c)] = measured[c].value_or(*measured[1]);
+    if (!measured[c]) unmeasured += std::string(unmeasured.empty() ? "; " : ", ") + kChannelNames[c];
+  }
+  estimate.message = describe(fitted, estimate);
+  if (!unmeasured.empty()) estimate.message += unmeasured + " clipped on this surface, green's gain taken";
   if ((fitted.corner_gain < options.min_corner_gain).any() || (fitted.corner_gain > options.max_corner_gain).any()) {
     estimate.message = "refused, not a lens's falloff (the surface is not uniform?): " + estimate.message;
     return estimate;

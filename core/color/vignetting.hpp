@@ -4,6 +4,7 @@
 // and tinted (the ERS-7's are bluish). A color model is the same at every pixel, so the robot estimates the
 // falloff from one uniform surface it knows it sees (its start scan's carpet) and corrects every frame.
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <string>
@@ -43,14 +44,17 @@ struct VignettingEstimate {
   bool ok = false;
   Vignetting vignetting;  // identity unless ok
   std::string message;    // what the fit found, or why there is none
-  std::size_t pixels = 0;
-  int bins_used = 0;
+  std::size_t pixels = 0;              // of the surface, in rings with enough of it
+  std::array<int, 3> rings_used{};     // per channel: rings whose median that channel did not clip
+  std::array<bool, 3> measured{};      // per channel: fitted from the surface, else green's gain taken
 };
 
 // Fits each channel's linear signal over the pixels `masks` mark (255; one uniform surface, e.g. the carpet) in
 // `frames`, ring by ring: a ring's median code per channel (robust to shadows and things standing on the
 // surface, and to clipping while less than half the ring is clipped), taken back through the camera's response,
-// then a weighted least-squares line in r². Rings whose median is clipped in some channel are left out.
+// then a weighted least-squares line in r². A ring whose median a channel clips is left out of that channel; a
+// channel left with too few rings takes green's gain (the lens's falloff is mostly common to all channels), and
+// without green there is no estimate.
 // Frames and masks must pair up and share one size (std::invalid_argument otherwise).
 VignettingEstimate estimate_vignetting(std::span<const YccImage> frames, std::span<const cv::Mat1b> masks,
                                        const CameraResponseModel& camera, const VignettingEstimateOptions& options = {});

@@ -9,6 +9,7 @@ autocolor_library(learning
     localizing_tracker.cpp
     known_color_tracker.cpp
     structure_plan.cpp
+    camera_calibration.cpp
     internal/ray_cast.cpp
     internal/known_colors.cpp
     internal/anchor.cpp

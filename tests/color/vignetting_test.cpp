@@ -53,7 +53,7 @@ TEST(Vignetting, TheCornerGainsOfAGraySurfaceAreRecoveredWithinOnePercent) {
   std::vector<cv::Mat1b> masks(2, cv::Mat1b(kSize, 255));
   const VignettingEstimate estimate = estimate_vignetting(frames, masks, kCamera);
   ASSERT_TRUE(estimate.ok) << estimate.message;
-  EXPECT_EQ(estimate.bins_used, 8);
+  EXPECT_EQ(estimate.rings_used, (std::array<int, 3>{8, 8, 8}));
   EXPECT_EQ(estimate.pixels, 2u * 208 * 160);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(estimate.vignetting.corner_gain[c], ers7_lens().corner_gain[c], 0.01) << c;
 }
@@ -67,6 +67,19 @@ TEST(Vignetting, ACarpetWhoseRedPartlyClipsStillGivesTheGains) {
   const VignettingEstimate estimate = estimate_vignetting(frames, masks, kCamera);
   ASSERT_TRUE(estimate.ok) << estimate.message;
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(estimate.vignetting.corner_gain[c], ers7_lens().corner_gain[c], 0.03) << c;
+}
+
+TEST(Vignetting, AChannelTheSurfaceClipsEverywhereTakesGreensGain) {
+  const std::vector<YccImage> frames{uniform_surface({0.04, 0.20, 0.10}, ers7_lens(), 0.004, 9)};
+  const std::vector<cv::Mat1b> masks{cv::Mat1b(kSize, 255)};
+  const VignettingEstimate estimate = estimate_vignetting(frames, masks, kCamera);
+  ASSERT_TRUE(estimate.ok) << estimate.message;
+  EXPECT_EQ(estimate.measured, (std::array<bool, 3>{false, true, true}));
+  EXPECT_EQ(estimate.rings_used[0], 0);
+  EXPECT_NE(estimate.message.find("red clipped on this surface"), std::string::npos) << estimate.message;
+  EXPECT_EQ(estimate.vignetting.corner_gain[0], estimate.vignetting.corner_gain[1]);
+  EXPECT_NEAR(estimate.vignetting.corner_gain[1], 0.42, 0.02);
+  EXPECT_NEAR(estimate.vignetting.corner_gain[2], 0.72, 0.02);
 }
 
 TEST(Vignetting, TheCorrectionMakesAUniformSurfaceUniform) {

@@ -12,11 +12,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/color/evaluation.hpp"
+#include "core/learning/camera_calibration.hpp"
 #include "core/learning/known_color_tracker.hpp"
 #include "core/learning/learning_session.hpp"
 #include "core/learning/structure_view.hpp"
 #include "robot/scenario/scenario.hpp"
 #include "robot/sim/frame_simulator.hpp"
+#include "robot/sim/sensor.hpp"
 #include "robot/sim/simulated_robot.hpp"
 
 namespace autocolor::learning {
@@ -245,6 +247,33 @@ TEST(SimulatedLearning, AStartThatSeesNoLineTurnsInPlaceAndLearnsWhite) {
   std::cout << white.message << "; recall " << white_score.recall() << ", precision " << white_score.precision() << "\n";
   EXPECT_GE(white_score.recall(), 0.9);
   EXPECT_GE(white_score.precision(), 0.9);
+}
+
+// The simulated camera's lens darkens red, green and blue to 0.30, 0.42 and 0.72 at the corners. From its start
+// pose the robot sees enough near carpet to measure that itself: green and blue, the carpet's strong channels,
+// within 0.03. The carpet's red is clipped at 0 by the camera's boost, so red takes green's gain.
+TEST(SimulatedLearning, TheStartPosesCarpetGivesTheCamerasFalloff) {
+  const Eigen::Array3d truth = sim::SensorOptions{}.corner_gain.array();
+  for (const char* file : {"/default.json", "/challenge-1.json", "/challenge-5.json"}) {
+    const scenario::Scenario scene = scenario::load_scenario(std::string(AUTOCOLOR_SCENARIO_DIR) + file);
+    for (std::size_t start : {std::size_t{0}, scene.start_poses.size() - 1}) {
+      sim::SimulatedRobotOptions robot_options;
+      robot_options.start_pose_index = start;
+      sim::SimulatedRobot legs(scene, robot_options);
+      agent::VignettingCorrectedRobot robot(legs);
+      const CameraCalibration calibration = calibrate_camera(robot, scene.field, scene.start_poses.at(start));
+      std::cout << file << " start " << start << ": " << calibration.estimate.message << " (" << calibration.frames
+                << " frames, " << calibration.robot_seconds << " s)\n";
+      ASSERT_TRUE(calibration.estimate.ok) << file << " start " << start << ": " << calibration.estimate.message;
+      ASSERT_TRUE(robot.correction().has_value());
+      const Eigen::Array3d& gain = calibration.estimate.vignetting.corner_gain;
+      EXPECT_FALSE(calibration.estimate.measured[0]);
+      EXPECT_EQ(gain[0], gain[1]);
+      EXPECT_NEAR(gain[1], truth[1], 0.03) << file << " start " << start;
+      EXPECT_NEAR(gain[2], truth[2], 0.03) << file << " start " << start;
+      EXPECT_LT(calibration.robot_seconds, 3.0);
+    }
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/agent/corrected_robot.hpp"
 #include "core/vision/pipeline.hpp"
 #include "robot/sim/simulated_robot.hpp"
 
@@ -54,7 +55,11 @@ LocalizeExperimentResult run_localize_experiment(const scenario::Scenario& scena
     robot_options.seed = master();
     std::mt19937_64 filter_rng(master());
     sim::SimulatedRobot robot(scenario, robot_options);
-    agent::LocalizingRobot localizer(robot, scenario.field, options.localizer);
+    agent::VignettingCorrectedRobot camera(robot);
+    if (options.vignetting)
+      camera.set_correction(color::VignettingCorrection(*options.vignetting, color::CameraResponseModel({}),
+                                                        {robot.describe().intrinsics.width, robot.describe().intrinsics.height}));
+    agent::LocalizingRobot localizer(camera, scenario.field, options.localizer);
     localizer.start_at(scenario.start_poses[robot_options.start_pose_index], filter_rng);
     const double started_s = robot.now();
     for (int pose = 0; pose < options.poses; ++pose) {

@@ -6,12 +6,14 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/agent/localizing_robot.hpp"
 #include "core/agent/navigation.hpp"
 #include "core/color/color_map.hpp"
+#include "core/color/vignetting.hpp"
 #include "robot/scenario/scenario.hpp"
 
 namespace autocolor::experiments {
@@ -24,6 +26,8 @@ struct LocalizeExperimentOptions {
   double target_margin_mm = 300;  // targets keep this far inside the boundary lines
   agent::NavigationOptions navigation;
   agent::LocalizingRobotOptions localizer;
+  // The camera correction the map was learned with: the robot's frames are corrected by it (none: raw frames).
+  std::optional<color::Vignetting> vignetting;
 
   std::string validation_error() const;  // empty when valid
 };

@@ -55,7 +55,8 @@ json runs_json(const std::vector<experiments::Table1Run>& runs) {
     json recall = json::object();
     for (const auto& [name, value] : run.recall) recall[name] = value;
     list.push_back({{"config", run.config}, {"start", run.start}, {"planner", run.planner}, {"success", run.success},
-                    {"recall", recall}, {"learned", run.learned}, {"unlearned", run.unlearned}});
+                    {"recall", recall}, {"learned", run.learned}, {"unlearned", run.unlearned},
+                    {"camera", run.camera}});
   }
   return list;
 }
@@ -126,6 +127,8 @@ void add_table1_experiment(CLI::App& experiment) {
                       "landmarks (landmarks only) or dead-reckoning")
       ->transform(CLI::CheckedTransformer(trackers, CLI::ignore_case))
       ->default_str("lines");
+  command->add_flag("--uncorrected-camera{false}", arguments->options.correct_vignetting,
+                    "Learn and score on the camera's raw frames (no vignetting calibration)");
   command->add_flag("--json", arguments->json_output, "Print JSON");
   command->callback([arguments] { run_table1(*arguments); });
 }

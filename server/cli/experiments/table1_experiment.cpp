@@ -7,8 +7,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/agent/corrected_robot.hpp"
 #include "core/color/evaluation.hpp"
 #include "core/color/training.hpp"
+#include "core/learning/camera_calibration.hpp"
 #include "core/learning/known_color_tracker.hpp"
 #include "core/learning/learning_session.hpp"
 #include "core/learning/localizing_tracker.hpp"
@@ -59,9 +61,25 @@ bool plan_succeeded(const learning::SessionResult& session, const color::Segment
 struct Execution {
   bool success = false;
   learning::SessionResult session;
+  std::optional<color::Vignetting> vignetting;  // the frames' correction, when the camera was calibrated
+  double robot_seconds = 0;                      // the calibration's and the session's
   double accuracy = 0;
   Table1Run run;
 };
+
+// The evaluation frames as a camera corrected by `vignetting` delivers them.
+std::vector<color::LabelledFrame> corrected_frames(const std::vector<color::LabelledFrame>& frames,
+                                                   const color::Vignetting& vignetting) {
+  const color::VignettingCorrection correction(vignetting, color::CameraResponseModel({}),
+                                               frames.empty() ? cv::Size(1, 1) : frames.front().image.size());
+  std::vector<color::LabelledFrame> corrected;
+  for (const color::LabelledFrame& frame : frames) {
+    color::LabelledFrame copy{color::YccImage(), frame.labels};
+    correction.apply(frame.image, copy.image);
+    corrected.push_back(std::move(copy));
+  }
+  return corrected;
+}
 
 Execution execute(const scenario::Scenario& scenario, std::size_t start, const planning::Plan& plan,
                   const std::vector<color::LabelledFrame>& eval_frames, const Table1Options& options,
@@ -69,7 +87,8 @@ Execution execute(const scenario::Scenario& scenario, std::size_t start, const p
   sim::SimulatedRobotOptions robot_options;
   robot_options.start_pose_index = start;
   robot_options.seed = seed;
-  sim::SimulatedRobot robot(scenario, robot_options);
+  sim::SimulatedRobot simulated(scenario, robot_options);
+  agent::VignettingCorrectedRobot robot(simulated);
   std::mt19937_64 filter_rng(seed + 7);
   agent::LocalizingRobot localizing(robot, scenario.field);
   learning::DeadReckoning dead_reckoning(robot);
@@ -85,15 +104,23 @@ Execution execute(const scenario::Scenario& scenario, std::size_t start, const p
   // How far the believed pose was from the truth when each step looked (the robot stands still meanwhile).
   std::vector<std::string> pose_errors;
   const auto record_pose_error = [&](const learning::StepOutcome& step) {
-    const world::Pose2D error = world::between(robot.true_pose(), step.believed_pose);
+    const world::Pose2D error = world::between(simulated.true_pose(), step.believed_pose);
     std::ostringstream text;
     text << std::lround(std::hypot(error.x, error.y)) << " mm, " << std::lround(std::abs(world::rad_to_deg(error.theta)))
          << " deg";
     pose_errors.push_back(text.str());
   };
-  Execution execution{false, learning::run_learning_session(robot, scenario.field, scenario.start_poses.at(start), steps,
-                                                            tracker, {}, rng, record_pose_error),
-                      0, {}};
+  Execution execution;
+  const double started_s = robot.now();
+  if (options.correct_vignetting) {
+    const learning::CameraCalibration calibration =
+        learning::calibrate_camera(robot, scenario.field, scenario.start_poses.at(start));
+    execution.run.camera = calibration.estimate.message;
+    if (calibration.estimate.ok) execution.vignetting = calibration.estimate.vignetting;
+  }
+  execution.session = learning::run_learning_session(robot, scenario.field, scenario.start_poses.at(start), steps,
+                                                     tracker, {}, rng, record_pose_error);
+  execution.robot_seconds = robot.now() - started_s;
   for (std::size_t i = 0; i < execution.session.steps.size(); ++i) {
     const learning::StepOutcome& step = execution.session.steps[i];
     (step.learned ? execution.run.learned : execution.run.unlearned)
@@ -101,7 +128,9 @@ Execution execute(const scenario::Scenario& scenario, std::size_t start, const p
                    (step.learned ? " -> " + step.model + " model" : "") + " [pose error " + pose_errors.at(i) + "]");
   }
   if (const color::ColorMap* map = execution.session.colors.map()) {
-    const color::SegmentationScore score = color::evaluate_segmentation(*map, eval_frames, field_color_names());
+    const color::SegmentationScore score = color::evaluate_segmentation(
+        *map, execution.vignetting ? corrected_frames(eval_frames, *execution.vignetting) : eval_frames,
+        field_color_names());
     execution.accuracy = score.accuracy();
     execution.success = plan_succeeded(execution.session, score, options.min_recall);
     for (color::FieldColor c : kLearnedColors)
@@ -143,6 +172,7 @@ Table1Result run_table1_experiment(const std::vector<scenario::Scenario>& scenar
     const std::vector<color::LabelledFrame> eval_frames =
         sim::render_labelled_frames(scene, scene.lighting.at(0), options.eval_frames, config_seed + 1);
     std::optional<color::ColorMap> first_learned;
+    std::optional<color::Vignetting> first_learned_vignetting;  // the correction it was learned and used with
     for (int start = 0; start < options.starts; ++start) {
       const world::Pose2D start_pose = scene.start_poses[static_cast<std::size_t>(start)];
       const std::uint64_t run_seed = config_seed + 10 + static_cast<std::uint64_t>(start);
@@ -161,9 +191,12 @@ Table1Result run_table1_experiment(const std::vector<scenario::Scenario>& scenar
         execution.run.planner = name;
         result.runs.push_back(execution.run);
         if (!is_global) return;
-        result.robot_seconds_to_learn.push_back(execution.session.robot_seconds);
+        result.robot_seconds_to_learn.push_back(execution.robot_seconds);
         if (execution.session.colors.map()) result.segmentation_learned.push_back(execution.accuracy);
-        if (execution.success && !first_learned) first_learned = *execution.session.colors.map();
+        if (execution.success && !first_learned) {
+          first_learned = *execution.session.colors.map();
+          first_learned_vignetting = execution.vignetting;
+        }
       };
       score(searched.plan, result.global, true, "global");
       score(heuristic, result.heuristic, false, "heuristic");
@@ -184,7 +217,10 @@ Table1Result run_table1_experiment(const std::vector<scenario::Scenario>& scenar
       localize.poses = options.localization_poses;
       localize.seed = config_seed + 4;
       result.localization_labeled.push_back(run_localize_experiment(scene, labelled, localize));
-      if (first_learned) result.localization_learned.push_back(run_localize_experiment(scene, *first_learned, localize));
+      if (first_learned) {
+        localize.vignetting = first_learned_vignetting;
+        result.localization_learned.push_back(run_localize_experiment(scene, *first_learned, localize));
+      }
     }
   }
   return result;

@@ -29,6 +29,9 @@ struct Table1Options {
   double min_recall = 0.90;
   int localization_trials = 15, localization_poses = 10;
   SessionTracker tracker = SessionTracker::LinesAndLandmarks;
+  // Each session first calibrates the camera's vignetting from the start pose's carpet (learning::calibrate_camera)
+  // and learns on corrected frames; its map is scored and localizes on frames corrected the same way.
+  bool correct_vignetting = true;
 
   std::string validation_error() const;  // empty when valid
 };
@@ -44,6 +47,7 @@ struct Table1Run {
   int start = 0;
   bool success = false;
   std::vector<std::string> learned, unlearned;  // "color: last message" of every step learned / not learned
+  std::string camera;                           // the camera calibration's message (empty when not calibrated)
   std::vector<std::pair<std::string, double>> recall;  // per target color present in the evaluation frames
 };
 
