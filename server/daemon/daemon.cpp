@@ -117,6 +117,8 @@ Daemon::Daemon(const DaemonOptions& options, DaemonParts parts) {
 
   LoopOptions loop_options = options.loop;
   loop_options.seed = options.seed;
+  // The baseline map is trained on the simulator's raw labelled frames, so the loop must see raw frames too.
+  loop_options.calibrate_camera = loop_options.calibrate_camera && !options.baseline;
   d.loop = std::make_unique<RobotLoop>(
       *d.parts.robot, d.parts.simulation, LoopWorld{*d.parts.field, d.parts.start_pose}, loop_options,
       LoopChannels{d.commands, d.snapshots, d.events, d.metrics, d.catalog, d.writer, d.jobs}, d.planner);

@@ -6,7 +6,9 @@
 #include <map>
 #include <set>
 
+#include "core/agent/corrected_robot.hpp"
 #include "core/agent/localizing_robot.hpp"
+#include "core/learning/camera_calibration.hpp"
 #include "core/vision/pipeline.hpp"
 #include "server/daemon/learn_job.hpp"
 #include "server/daemon/loop_support.hpp"
@@ -113,7 +115,8 @@ class RobotLoop::Run final : public LearningObserver {
         paced_(description_.kind != "camera"),  // a camera paces itself; simulation and replay do not
         pacer_(paced_ ? loop.options_.speed : 1.0),
         timed_robot_(loop.robot_),
-        localizer_(timed_robot_, loop.world_.field),
+        camera_(timed_robot_),
+        localizer_(camera_, loop.world_.field),
         rng_(loop.options_.seed),
         learner_(localizer_, loop.planner_, loop.options_.session, loop.options_.min_adapter_session_interval_s, rng_, *this) {
     if (loop.world_.start_pose) {
@@ -125,9 +128,22 @@ class RobotLoop::Run final : public LearningObserver {
 
   void run() {
     log(EventLevel::Info, "loop", "loop started on the " + description_.kind + " source");
+    calibrate_camera();
     rebuild_from_catalog(loop_.preferred_);
     while (!loop_.stop_requested_) frame();
     finish();
+  }
+
+  void calibrate_camera() {
+    if (!loop_.options_.calibrate_camera || !loop_.world_.start_pose || !description_.can_move) return;
+    const learning::CameraCalibration calibration =
+        learning::calibrate_camera(camera_, loop_.world_.field, *loop_.world_.start_pose);
+    if (calibration.estimate.ok) {
+      log(EventLevel::Info, "camera", "vignetting calibrated on the near carpet: " + calibration.estimate.message);
+    } else {
+      log(EventLevel::Warning, "camera", "vignetting not calibrated, frames stay raw: " + calibration.estimate.message);
+    }
+    localizer_.start_at(*loop_.world_.start_pose, rng_);  // the calibration's frames did not go through it
   }
 
   // LearningObserver: the session's frames.
@@ -614,6 +630,7 @@ class RobotLoop::Run final : public LearningObserver {
   RateMeter rate_;
   Wander wander_;
   CaptureTimedRobot timed_robot_;
+  agent::VignettingCorrectedRobot camera_;
   agent::LocalizingRobot localizer_;
   std::mt19937_64 rng_;
   SessionLearner learner_;

@@ -38,6 +38,10 @@ struct LoopOptions {
   // learned (the adapter reports the learning failed and keeps the map in use): a guard against relearning
   // over and over when the learned statistics do not cover what the robot sees next.
   double min_adapter_session_interval_s = 120;
+  // Before anything else, a robot that can move and knows its start pose measures its lens's vignetting on the
+  // near carpet (learning::calibrate_camera); every frame after is corrected, so maps are learned and used on
+  // frames whose corners look like their centres.
+  bool calibrate_camera = true;
 
   std::string validation_error() const;  // empty when valid
 };
