@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -166,18 +167,35 @@ VignettingCorrection::VignettingCorrection(const Vignetting& vignetting, const C
 void VignettingCorrection::apply(const YccImage& in, YccImage& out) const {
   if (in.size() != size_) throw std::invalid_argument("VignettingCorrection: the frame's size is not the correction's");
   out.create(size_);
+  const float boost = camera_.boost(), low = CameraResponseModel::kClipMarginCodes, high = 255.0f - low;
   for (int row = 0; row < size_.height; ++row) {
     const cv::Vec3b* source = in.ptr<cv::Vec3b>(row);
     cv::Vec3b* target = out.ptr<cv::Vec3b>(row);
     const Eigen::Array3f* inverse = &inverse_gain_[static_cast<std::size_t>(row * size_.width)];
     for (int col = 0; col < size_.width; ++col) {
-      LinearSignal signal = camera_.to_linear(source[col]);
-      // A clipped channel's value is only a bound: kept as it is, and delivered clipped again.
+      // color::ycc_to_rgb in float, then each code back through the sRGB curve and the boost.
+      const float y = source[col][0], cb = source[col][1] - 128.0f, cr = source[col][2] - 128.0f;
+      const float code[3] = {y + 1.402f * cr, y - 0.344136f * cb - 0.714136f * cr, y + 1.772f * cb};
+      float linear[3];
+      for (int c = 0; c < 3; ++c) linear[c] = camera_.decode(code[c]);
+      const float light = luminance(linear[0], linear[1], linear[2]);
+      // A clipped channel's value is only a bound: it is not divided, and it is delivered clipped again.
       for (int c = 0; c < 3; ++c) {
-        const auto k = static_cast<std::size_t>(c);
-        if (!signal.clipped_low[k] && !signal.clipped_high[k]) signal.rgb[c] *= inverse[col][c];
+        const bool clipped = code[c] <= low || code[c] >= high;
+        linear[c] = (linear[c] + boost * light) / (1.0f + boost) * (clipped ? 1.0f : inverse[col][c]);
       }
-      target[col] = camera_.to_pixel(signal.rgb, signal.clipped_low, signal.clipped_high);
+      const float corrected_light = luminance(linear[0], linear[1], linear[2]);
+      float encoded[3];
+      for (int c = 0; c < 3; ++c) {
+        const float boosted = code[c] <= low ? 0.0f : code[c] >= high ? 1.0f : linear[c] + boost * (linear[c] - corrected_light);
+        encoded[c] = camera_.encode(boosted);
+      }
+      // color::rgb_to_ycc in float.
+      const float r = encoded[0], g = encoded[1], b = encoded[2];
+      const auto to_byte = [](float v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 255.0f) + 0.5f); };
+      target[col] = {to_byte(0.299f * r + 0.587f * g + 0.114f * b),
+                     to_byte(128.0f - 0.168736f * r - 0.331264f * g + 0.5f * b),
+                     to_byte(128.0f + 0.5f * r - 0.418688f * g - 0.081312f * b)};
     }
   }
 }
