@@ -16,6 +16,8 @@ std::string ViewOptions::validation_error() const {
   if (!(min_inside_share > 0 && min_inside_share <= 1)) return "min_inside_share must lie in (0, 1]";
   if (!(min_area_px >= 0)) return "min_area_px must not be negative";
   if (!(erosion_px >= 0 && min_eroded_area_px >= 0)) return "erosion_px and min_eroded_area_px must not be negative";
+  if (!(anchor_search_px >= 0 && look_position_error_mm >= 0))
+    return "anchor_search_px and look_position_error_mm must not be negative";
   return {};
 }
 
@@ -94,6 +96,14 @@ bool occluded_by_another(const world::FieldStructure& field, int object, const w
   return false;
 }
 
+// Whether another band of the object, of another color, touches this one: learning it needs that band as anchor.
+bool has_touching_band(const FieldObject& object, int band) {
+  const world::ColorBand& target = object.bands.at(static_cast<std::size_t>(band));
+  return std::any_of(object.bands.begin(), object.bands.end(), [&target](const world::ColorBand& other) {
+    return other.color != target.color && touches(target, other);
+  });
+}
+
 }  // namespace
 
 bool band_offers_color(const FieldObject& object, int band, ColorSet known) {
@@ -151,10 +161,13 @@ BandView view_band(const world::FieldStructure& field, int object, int band, con
                         std::max(0.0, inside_height - 2 * options.erosion_px);
   view.inside_share = box_area > 0 ? view.area_px / box_area : 0;
   view.occluded = occluded_by_another(field, object, colored, camera_xy);
+  if (has_touching_band(target, band) && view.range_mm > 0)
+    view.anchor_reachable = options.intrinsics.fx() * options.look_position_error_mm / view.range_mm <=
+                            options.anchor_search_px + (u_max - u_min);
   view.usable = view.range_mm >= options.min_range_mm && view.range_mm <= options.max_range_mm &&
                 view.inside_share >= options.min_inside_share && view.area_px >= options.min_area_px &&
                 view.eroded_area_px >= options.min_eroded_area_px &&
-                !view.occluded;
+                !view.occluded && view.anchor_reachable;
   return view;
 }
 

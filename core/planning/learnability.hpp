@@ -36,6 +36,15 @@ struct ViewOptions {
   // must still hold this many pixels (learning::ExtractionOptions: a 2 px margin, 30 pixels a frame; twice
   // that, because the robot stands anywhere in the cell: at 40, pink bands kept 25-28 pixels where it stood).
   double erosion_px = 2, min_eroded_area_px = 60;
+  // A band touching another band of its object is learned anchored by that band: the neighbour's blob must be
+  // found within the anchor search (learning::ExtractionOptions::anchor_search_px) of where the believed pose
+  // puts it, i.e. its shift must not exceed the search plus the band's width. A position error e across the line
+  // of sight at camera range r shifts it by fx·e/r pixels, so a band too near is not usable: at 0.35-0.38 m,
+  // 210-243 mm of error put challenge-5's pink beacon out of the image (the two Unanchored global failures).
+  // e is the tail of the learning session's position error at a look (95th percentile 188 mm over the 135
+  // planned looks of challenge-5's 15 starts, all planners).
+  double anchor_search_px = 40;
+  double look_position_error_mm = 200;
 
   // Empty when valid, else what is wrong.
   std::string validation_error() const;
@@ -51,6 +60,7 @@ struct BandView {
   double inside_share = 0;     // of the projected box inside the image
   Eigen::Vector2d box_min_px = Eigen::Vector2d::Zero(), box_max_px = Eigen::Vector2d::Zero();  // projected box
   bool occluded = false;       // another object stands between the camera and it
+  bool anchor_reachable = true;  // no touching band, or the pose error keeps it within the anchor search
   bool usable = false;         // all of the options' conditions hold
 };
 

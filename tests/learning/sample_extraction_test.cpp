@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 #include <tuple>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -147,6 +148,43 @@ TEST(ExtractSamples, APinkBandWhoseKnownNeighbourIsNotWherePredictedIsUnanchored
   }
 }
 
+TEST(ExtractSamples, PositionErrorAcrossTheSightLinePushesTheAnchorOutOfItsSearchOnlyNearerThanTheClosedForm) {
+  // The head centres the band the believed pose predicts; the robot truly stands 200 mm to the side (challenge-5's
+  // two unanchored pink bands: 210-243 mm at 0.35-0.38 m). At camera range r that moves the beacon by fx·200/r px,
+  // and the yellow anchor is found while that is at most the search plus the band's width fx·100/r: from
+  // r = fx·(200 - 100)/40 = 480 mm on (planning::ViewOptions keeps anchored bands beyond it).
+  const color::ColorMap knows = test::map_knowing({FieldColor::Yellow, FieldColor::Green, FieldColor::White});
+  const double error_mm = 200, diameter_mm = 100;
+  const double closed_form_mm = kErs7.fx() * (error_mm - diameter_mm) / ExtractionOptions{}.anchor_search_px;
+  ASSERT_NEAR(closed_form_mm, 480, 1);
+  const Eigen::Vector2d beacon(1350, 1950);  // pink over yellow
+  const double heading = std::atan2(650, 450);
+  const Eigen::Vector2d along(std::cos(heading), std::sin(heading)), across(-along.y(), along.x());
+  const world::HeadGeometry geometry;
+  const auto look = [&](double camera_range_mm, double side) {
+    const world::HeadAngles head{0, std::atan2(350 - geometry.neck_height_mm, camera_range_mm)};  // the pink band's middle
+    const double camera_ahead_mm = geometry.neck_forward_mm + geometry.camera_forward_mm * std::cos(head.tilt);
+    const Eigen::Vector2d believed = beacon - (camera_range_mm + camera_ahead_mm) * along;
+    const Eigen::Vector2d truth = believed + side * error_mm * across;
+    const Shot shot({truth.x(), truth.y(), heading}, head, 7);
+    const BelievedView view{{believed.x(), believed.y(), heading}, head, {40, world::deg_to_rad(2)}, geometry};
+    return std::pair{extract_color_samples(shot.field, kErs7, view, shot.frame, FieldColor::Pink, &knows), shot.truth};
+  };
+  for (double side : {-1.0, 1.0}) {
+    const auto [near, near_truth] = look(0.9 * closed_form_mm, side);
+    EXPECT_EQ(near.rejection, Rejection::Unanchored) << near.message;
+    EXPECT_TRUE(near.samples.empty());
+    const auto [beyond, beyond_truth] = look(1.1 * closed_form_mm, side);
+    ASSERT_TRUE(beyond.ok()) << beyond.message;
+    EXPECT_TRUE(beyond.anchored);
+    // Seen from the side the band's box is not the predicted one's; the scale alignment leaves up to 5% off it.
+    EXPECT_GE(purity(beyond.mask, beyond_truth, FieldColor::Pink), 0.94) << beyond.message;
+    const auto [far, far_truth] = look(1.5 * closed_form_mm, side);
+    ASSERT_TRUE(far.ok() && far.anchored) << far.message;
+    EXPECT_GE(purity(far.mask, far_truth, FieldColor::Pink), 0.99) << far.message;
+  }
+}
+
 TEST(ExtractSamples, LinesTooThinForThePoseErrorsMarginAreFoundByTheKnownCarpet) {
   // 100 mm of position error moves a line 0.5-1 m ahead by more than its width; the margin would erase it. With
   // the carpet known, the pixels near the predicted lines that are not carpet are the lines.
@@ -233,3 +271,4 @@ TEST(ExtractSamples, NothingOfTheColorInViewIsNotInView) {
 
 }  // namespace
 }  // namespace autocolor::learning
+

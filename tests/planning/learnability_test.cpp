@@ -73,5 +73,40 @@ TEST(Visibility, TooCloseOrOutOfFrameIsNotUsable) {
   EXPECT_TRUE(view_band(kField, beacon, 1, {1350, 1950 - 1500, deg_to_rad(130)}, deg_to_rad(-40), options).usable);
 }
 
+TEST(Visibility, ABandSoNearThatPositionErrorPushesItsAnchorOutOfTheSearchIsNotUsable) {
+  // 200 mm of position error across the sight line moves a beacon at camera range r by fx·200/r px; its anchor
+  // (the touching band) is found while that is at most the 40 px search plus the band's width fx·100/r, i.e.
+  // from r = fx·(200 - 100)/40 = 480 mm on.
+  const ViewOptions options;
+  const double closed_form_mm =
+      options.intrinsics.fx() * (options.look_position_error_mm - 100) / options.anchor_search_px;
+  ASSERT_NEAR(closed_form_mm, 480, 1);
+  const int beacon = index_of("beacon-pink-yellow");
+  const Eigen::Vector2d position = kField.objects[static_cast<std::size_t>(beacon)].position;
+  int near_seen = 0, beyond_seen = 0;
+  for (double distance = 300; distance <= 900; distance += 10) {  // body to beacon, facing it from the field
+    const BandView view = view_band(kField, beacon, 1, {position.x() - distance, position.y(), 0}, 0, options);
+    ASSERT_GT(view.range_mm, 0);
+    if (view.range_mm < 0.97 * closed_form_mm) {
+      ++near_seen;
+      EXPECT_FALSE(view.anchor_reachable) << view.range_mm;
+      EXPECT_FALSE(view.usable) << view.range_mm;
+    } else if (view.range_mm > 1.03 * closed_form_mm) {
+      ++beyond_seen;
+      EXPECT_TRUE(view.anchor_reachable) << view.range_mm;
+      EXPECT_TRUE(view.usable) << view.range_mm;
+    }
+  }
+  EXPECT_GT(near_seen, 5);
+  EXPECT_GT(beyond_seen, 5);
+  // Without position error nothing is too near for the anchor, and a goal (no touching band) needs none.
+  ViewOptions exact = options;
+  exact.look_position_error_mm = 0;
+  EXPECT_TRUE(view_band(kField, beacon, 1, {position.x() - 450, position.y(), 0}, 0, exact).anchor_reachable);
+  const int goal = index_of("goal-yellow");
+  const Eigen::Vector2d goal_position = kField.objects[static_cast<std::size_t>(goal)].position;
+  EXPECT_TRUE(view_band(kField, goal, 0, {goal_position.x() - 700, goal_position.y(), 0}, 0, options).anchor_reachable);
+}
+
 }  // namespace
 }  // namespace autocolor::planning
