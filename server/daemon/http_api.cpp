@@ -183,7 +183,7 @@ struct HttpApi::Impl {
 
   void status(const httplib::Request&, httplib::Response& res) const {
     auto snapshot = context.snapshots.latest();
-    Json body = {{"state", snapshot ? name_of(snapshot->state) : "starting"}};
+    Json body = {{"state", snapshot ? name_of(snapshot->state) : "starting"}, {"current_illumination", nullptr}};
     if (snapshot) {
       body["source"] = snapshot->source_kind;
       body["frame"] = snapshot->sequence;
@@ -200,11 +200,9 @@ struct HttpApi::Impl {
                           {"vision_localization", t.vision_localization_ms},
                           {"illumination", t.illumination_ms}};
       body["detections"] = snapshot->detections.size();
-      Json current = nullptr;
       if (auto id = id_parameter(snapshot->current_illumination_id)) {
-        if (auto entry = context.catalog.find(*id)) current = {{"id", entry->id}, {"name", entry->name}};
+        if (auto entry = context.catalog.find(*id)) body["current_illumination"] = {{"id", entry->id}, {"name", entry->name}};
       }
-      body["current_illumination"] = current;
     }
     body["speed"] = context.speed;
     body["stream_clients"] = context.stream ? context.stream->stats().clients : 0;
