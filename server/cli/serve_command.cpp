@@ -50,7 +50,7 @@ struct ServeArguments {
   std::string web_root;
   std::uint64_t seed = 1;
   bool baseline = false;
-  bool calibrate_camera = false;
+  bool uncorrected_camera = false;
   std::string adapt = "both";
   std::string planner_models;  // PREFIX of `plan train --out`; else the store's
 };
@@ -134,7 +134,7 @@ void run_serve(const ServeArguments& arguments) {
   options.loop.speed = arguments.speed;
   options.seed = arguments.seed;
   options.baseline = arguments.baseline;
-  options.loop.calibrate_camera = arguments.calibrate_camera;
+  options.loop.calibrate_camera = !arguments.uncorrected_camera;
   options.loop.adapter.mode = *agent::adapt_mode_from_name(arguments.adapt);  // CLI11 checked the name
   if (const std::string error = daemon::validation_error(options); !error.empty()) throw UsageError(error);
   if (arguments.baseline && arguments.source != "sim") throw UsageError("--baseline needs --source sim");
@@ -224,8 +224,8 @@ void add_serve_command(CLI::App& app) {
   serve->add_option("--seed", arguments->seed, "Seed of the simulation and learning")->capture_default_str();
   serve->add_flag("--baseline", arguments->baseline,
                   "Simulated source: start from a map trained on simulator labels instead of learning the colors");
-  serve->add_flag("--calibrate-camera", arguments->calibrate_camera,
-                  "Measure the lens's vignetting on the near carpet at the start pose and correct every frame");
+  serve->add_flag("--uncorrected-camera", arguments->uncorrected_camera,
+                  "Use the camera's raw frames: no vignetting calibration at the start (always so with --baseline)");
   serve->add_option("--adapt", arguments->adapt, "Illumination adaptation (Algorithm 1): none, minor, major or both")
       ->check(CLI::IsMember({"none", "minor", "major", "both"}))
       ->capture_default_str();

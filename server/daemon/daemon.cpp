@@ -33,8 +33,6 @@ std::string validation_error(const DaemonOptions& options) {
   }
   if (!(options.loop.speed > 0 && options.loop.speed <= 100)) return "--speed must lie in (0, 100]";
   if (const std::string error = options.loop.validation_error(); !error.empty()) return error;
-  if (options.baseline && options.loop.calibrate_camera)
-    return "--calibrate-camera cannot go with --baseline: the baseline map is trained on the simulator's raw frames";
   if (options.http_port != 0 && options.http_port == options.ws_port) return "--http-port and --ws-port must differ";
   return {};
 }
@@ -119,6 +117,8 @@ Daemon::Daemon(const DaemonOptions& options, DaemonParts parts) {
 
   LoopOptions loop_options = options.loop;
   loop_options.seed = options.seed;
+  // The baseline map is trained on the simulator's raw labelled frames, so the loop must see raw frames too.
+  loop_options.calibrate_camera = loop_options.calibrate_camera && !options.baseline;
   d.loop = std::make_unique<RobotLoop>(
       *d.parts.robot, d.parts.simulation, LoopWorld{*d.parts.field, d.parts.start_pose}, loop_options,
       LoopChannels{d.commands, d.snapshots, d.events, d.metrics, d.catalog, d.writer, d.jobs}, d.planner);

@@ -40,10 +40,8 @@ struct LoopOptions {
   double min_adapter_session_interval_s = 120;
   // Before anything else, a robot that can move and knows its start pose measures its lens's vignetting on the
   // near carpet (learning::calibrate_camera); every frame after is corrected, so maps are learned and used on
-  // frames whose corners look like their centres. Off by default: with it, sessions that relearn under
-  // tungsten (2800 K) learned 2-4 of 5 colors instead of 4-5 (seeds 1-3; a white model from few samples claimed
-  // the yellow goal), a cause not yet found (docs/daemon.md, "The camera's vignetting").
-  bool calibrate_camera = false;
+  // frames whose corners look like their centres.
+  bool calibrate_camera = true;
 
   std::string validation_error() const;  // empty when valid
 };

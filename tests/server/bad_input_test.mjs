@@ -125,9 +125,6 @@ test("bad learning and adaptation options are clear start-up errors", async () =
   const baseline = await runToFailure([...common, "--db", db(), "--baseline", "--source", "folder", "--folder", folder]);
   assert.equal(baseline.code, 2);
   assert.match(baseline.output, /--baseline needs --source sim/);
-  const raw = await runToFailure([...common, "--db", db(), "--baseline", "--calibrate-camera"]);
-  assert.equal(raw.code, 2);
-  assert.match(raw.output, /--calibrate-camera cannot go with --baseline: the baseline map is trained on the simulator's raw frames/);
 });
 
 test("a non-loopback address without a token refuses to start", async () => {

@@ -44,7 +44,7 @@ async function plannedPath(daemon) {
 
 test("an empty store: the robot learns its colors by itself, stores them, and keeps them over a restart", { timeout: 280000 }, async () => {
   const db = path.join(temporaryFolder(), "store.sqlite");
-  let daemon = await startDaemon({ db, args: [...SPEED, "--calibrate-camera"] });
+  let daemon = await startDaemon({ db, args: SPEED });
   try {
     assert.match(daemon.output(), /learning\s+autonomous/);
     const { jobs } = await get(daemon, "/api/v1/jobs");
@@ -76,7 +76,7 @@ test("an empty store: the robot learns its colors by itself, stores them, and ke
     assert.ok(sources.includes("learning.plan"), "the plan is an event");
     assert.equal(sources.filter((s) => s === "learning.step").length, 5, "green, white and three planned steps");
     assert.ok(sources.includes("learning.stored"));
-    // With --calibrate-camera, before learning, the camera measured its lens's falloff (the simulated ERS-7's green falls to 0.42 at the corners).
+    // Before learning, the camera measured its lens's falloff (the simulated ERS-7's green falls to 0.42 at the corners).
     const camera = events.find((e) => e.source === "camera");
     assert.ok(camera, "the camera calibration is an event");
     assert.match(camera.message, /vignetting calibrated on the near carpet: corner gain r [0-9.]+, g 0\.4[0-4]\d, b 0\.7\d/);
@@ -102,7 +102,7 @@ test("an empty store: the robot learns its colors by itself, stores them, and ke
     await daemon.stop();
   }
 
-  daemon = await startDaemon({ db, args: [...SPEED, "--calibrate-camera"] });  // the maps' camera, corrected again
+  daemon = await startDaemon({ db, args: SPEED });
   try {
     const { illuminations } = await get(daemon, "/api/v1/illuminations");
     const names = illuminations.map((i) => i.name);
