@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace autocolor::planning {
@@ -40,7 +41,9 @@ int PoseGrid::cell_of(const world::Pose2D& pose) const {
 
 std::string PoseGrid::describe(int index) const {
   const CellIndex cell = unflat(index);
-  return "(" + std::to_string(cell.ix) + ", " + std::to_string(cell.iy) + ", " + std::to_string(cell.itheta) + ")";
+  char text[48];  // not "(" + std::to_string(…): GCC 12 warns falsely of an overlapping memcpy there (-Wrestrict)
+  std::snprintf(text, sizeof text, "(%d, %d, %d)", cell.ix, cell.iy, cell.itheta);
+  return text;
 }
 
 }  // namespace autocolor::planning

@@ -25,7 +25,7 @@ TEST(MigrationTest, EveryEarlierVersionMigratesToTheNewestKeepingItsData) {
   for (int version = 0; version < latest; ++version) {
     SCOPED_TRACE("from version " + std::to_string(version));
     testing::TempFolder folder;
-    const auto file = folder.file("v" + std::to_string(version) + ".db");
+    const auto file = folder.file(std::string("v").append(std::to_string(version)).append(".db"));
     {
       SQLite::Database raw(file, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
       raw.exec("PRAGMA foreign_keys = ON");

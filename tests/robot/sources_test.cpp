@@ -23,7 +23,7 @@ fs::path fresh_folder(const std::string& name) {
 
 TEST(FolderSource, ReplaysYccFramesInNameOrderAtTheGivenRate) {
   const fs::path folder = fresh_folder("ycc");
-  for (int i : {2, 0, 1}) write_ycc_png(folder / ("f" + std::to_string(i) + ".png"), color::YccImage(160, 208, cv::Vec3b(50 + i, 100, 200)));
+  for (int i : {2, 0, 1}) write_ycc_png(folder / std::string("f").append(std::to_string(i)).append(".png"), color::YccImage(160, 208, cv::Vec3b(50 + i, 100, 200)));
   std::ofstream(folder / "meta.json") << R"({"colorspace": "YCbCr", "fps": 10})";
   FolderSource source(folder, world::Pose2D{100, 0, 0});
   EXPECT_FALSE(source.describe().can_move);
