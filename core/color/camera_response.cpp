@@ -14,7 +14,6 @@ double srgb_encode(double linear) {
   return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
 }
 
-
 }  // namespace
 
 std::string CameraResponse::validation_error() const {
@@ -23,7 +22,7 @@ std::string CameraResponse::validation_error() const {
 }
 
 CameraResponseModel::CameraResponseModel(const CameraResponse& response)
-    : response_(response), boost_(static_cast<float>(response.saturation_boost)) {
+    : boost_(static_cast<float>(response.saturation_boost)) {
   if (const std::string error = response.validation_error(); !error.empty())
     throw std::invalid_argument("CameraResponse: " + error);
   for (std::size_t i = 0; i < decode_.size(); ++i)

@@ -49,10 +49,8 @@ class CameraResponseModel {
     return encode_[static_cast<std::size_t>(std::clamp(linear, 0.0f, 1.0f) * (encode_.size() - 1) + 0.5f)];
   }
   float boost() const { return boost_; }
-  const CameraResponse& response() const { return response_; }
 
  private:
-  CameraResponse response_;
   float boost_;
   std::array<float, 1021> decode_;  // sRGB code in quarter steps (0..255) → linear
   std::array<float, 4096> encode_;  // linear in 1/4095 steps → sRGB code 0..255

@@ -126,9 +126,10 @@ VignettingEstimate estimate_vignetting(std::span<const YccImage> frames, std::sp
     if (channels[c].spans(options)) measured[c] = channels[c].corner_gain();
   }
   if (!measured[1]) {
-    estimate.message = "too little of the surface across the image: green in " + std::to_string(estimate.rings_used[1]) +
-                       " usable rings, need " + std::to_string(options.min_bins) + " spanning r² " +
-                       std::to_string(options.min_radius2_span).substr(0, 4);
+    char text[160];
+    std::snprintf(text, sizeof text, "too little of the surface across the image: green in %d usable rings, need %d "
+                  "spanning r² %.2f", estimate.rings_used[1], options.min_bins, options.min_radius2_span);
+    estimate.message = text;
     return estimate;
   }
   // The lens's falloff is mostly the same in every channel; a channel the surface cannot show takes green's.
@@ -152,7 +153,7 @@ VignettingEstimate estimate_vignetting(std::span<const YccImage> frames, std::sp
 
 VignettingCorrection::VignettingCorrection(const Vignetting& vignetting, const CameraResponseModel& camera,
                                            const cv::Size& size)
-    : vignetting_(vignetting), camera_(camera), size_(size) {
+    : camera_(camera), size_(size) {
   if (size.width < 1 || size.height < 1) throw std::invalid_argument("VignettingCorrection: empty image size");
   if (!((vignetting.corner_gain > 0).all())) throw std::invalid_argument("VignettingCorrection: corner gains must be > 0");
   inverse_gain_.resize(static_cast<std::size_t>(size.area()));

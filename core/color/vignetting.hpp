@@ -23,7 +23,6 @@ struct Vignetting {
   Eigen::Array3d corner_gain = Eigen::Array3d::Ones();
 
   double gain(int channel, double radius2) const { return 1.0 - (1.0 - corner_gain[channel]) * radius2; }
-  bool is_identity() const { return (corner_gain == 1.0).all(); }
 };
 
 // Squared distance of pixel (col, row)'s centre from the image centre, 1 at the corners.
@@ -70,10 +69,7 @@ class VignettingCorrection {
   // once `out` has that size. `in` and `out` may be the same image.
   void apply(const YccImage& in, YccImage& out) const;
 
-  const Vignetting& vignetting() const { return vignetting_; }
-
  private:
-  Vignetting vignetting_;
   CameraResponseModel camera_;
   cv::Size size_;
   std::vector<Eigen::Array3f> inverse_gain_;  // per pixel, row-major

@@ -129,7 +129,7 @@ TEST(Vignetting, ASurfaceBrighteningOutwardsIsRefusedAsNoLens) {
   const std::vector<cv::Mat1b> masks{cv::Mat1b(kSize, 255)};
   const VignettingEstimate estimate = estimate_vignetting(frames, masks, kCamera);
   EXPECT_FALSE(estimate.ok);
-  EXPECT_TRUE(estimate.vignetting.is_identity());
+  EXPECT_TRUE((estimate.vignetting.corner_gain == 1.0).all());
   EXPECT_NE(estimate.message.find("not a lens's falloff"), std::string::npos) << estimate.message;
 }
 
