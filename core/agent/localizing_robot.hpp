@@ -3,6 +3,7 @@
 // the vision pipeline with the color map in use, the recognised landmarks update the filter. One building block
 // for the daemon's loop, the experiments and the learning session, over any agent::Robot.
 
+#include <optional>
 #include <random>
 #include <span>
 #include <vector>
@@ -11,6 +12,7 @@
 
 #include "core/agent/robot.hpp"
 #include "core/color/color_map.hpp"
+#include "core/localization/line_map.hpp"
 #include "core/localization/particle_filter.hpp"
 #include "core/vision/objects.hpp"
 #include "core/vision/pipeline.hpp"
@@ -24,6 +26,10 @@ struct LocalizingRobotOptions {
   world::HeadGeometry head_geometry;
   Eigen::Vector3d start_sd{20, 20, world::deg_to_rad(2)};  // (mm, mm, rad) around a known start pose
   double min_landmark_confidence = 0.2;
+  // The points the map finds on the painted lines update the filter too (after the landmarks), as the paper's
+  // localization uses green and white: a learning session tracks its pose so, and so does the daemon. Off, the
+  // landmarks alone localize (the localization experiment, Table I).
+  bool use_lines = false;
 };
 
 // What one step saw and concluded. `objects` and `observations` refer to the localizing robot's buffers and
@@ -32,7 +38,7 @@ struct LocalizedFrame {
   CameraFrame frame;
   world::Pose2D odometry;  // the legs' motion since the previous step, in the robot frame then
   const vision::FrameObjects* objects = nullptr;  // nullptr when the step ran without a color map
-  std::span<const localization::LandmarkObservation> observations;
+  std::span<const localization::LandmarkObservation> observations;  // found, whether trusted or not
   localization::PoseEstimate estimate;
 };
 
@@ -48,8 +54,20 @@ class LocalizingRobot {
   // The robot knows nothing of where it is: particles over the whole field.
   void start_lost(std::mt19937_64& rng);
 
+  // The filter as it is now becomes the one return_to_checkpoint() goes back to; odometry from here on is summed.
+  void set_checkpoint();
+  // The filter as it was at the last checkpoint (or the last start), moved by all the odometry since: what it
+  // would be had no landmark been seen since then.
+  void return_to_checkpoint(std::mt19937_64& rng);
+  // Whether what the map finds (landmarks, line points) updates the filter; it does unless told otherwise. A map
+  // under a light it was not learned for labels other colors' pixels, and what it then finds pulls the filter
+  // away. Frames are still segmented and recognised for whoever reads them.
+  void set_observations_trusted(bool trusted) { observations_trusted_ = trusted; }
+  bool observations_trusted() const { return observations_trusted_; }
+
   // Takes the next frame and localizes with it. `map` (its labels must follow the field colors, else
-  // std::invalid_argument) segments the frame; nullptr: no colors known yet, odometry only.
+  // std::invalid_argument) segments the frame; nullptr: no colors known yet, odometry only. What it finds
+  // updates the filter while that is trusted.
   // Returns nullptr when the robot's source has ended; else this step, valid until the next one.
   const LocalizedFrame* step(const color::ColorMap* map, std::mt19937_64& rng);
 
@@ -66,7 +84,12 @@ class LocalizingRobot {
   vision::VisionPipeline vision_;
   localization::ParticleFilter filter_;
   std::vector<localization::LandmarkObservation> observations_;
+  std::optional<localization::LineMap> lines_;  // with use_lines
+  std::vector<Eigen::Vector2d> line_points_;
   LocalizedFrame last_;
+  localization::ParticleFilter checkpoint_;
+  world::Pose2D odometry_since_checkpoint_;
+  bool observations_trusted_ = true;
 };
 
 }  // namespace autocolor::agent

@@ -17,8 +17,7 @@ class LocalizingTracker final : public PoseTracker {
   void start_at(const world::Pose2D& start) override { robot_.start_at(start, rng_); }
   std::optional<agent::CameraFrame> next_frame(const color::ColorMap* known) override;
   world::Pose2D pose() const override { return robot_.believed_pose(); }
-  // The larger position sd of the filter's covariance (its major axis) and its heading sd.
-  PoseUncertainty uncertainty() const override;
+  PoseUncertainty uncertainty() const override { return filter_spread(robot_.estimate()); }
 
  private:
   agent::LocalizingRobot& robot_;

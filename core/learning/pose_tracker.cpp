@@ -1,8 +1,17 @@
 #include "core/learning/pose_tracker.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 namespace autocolor::learning {
+
+PoseUncertainty filter_spread(const localization::PoseEstimate& estimate) {
+  const Eigen::Matrix3d& covariance = estimate.covariance;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> position(covariance.topLeftCorner<2, 2>(), Eigen::EigenvaluesOnly);
+  return {std::sqrt(std::max(0.0, position.eigenvalues().maxCoeff())), std::sqrt(std::max(0.0, covariance(2, 2)))};
+}
 
 void DeadReckoning::start_at(const world::Pose2D& start) {
   robot_.take_odometry();

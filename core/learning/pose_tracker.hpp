@@ -6,6 +6,7 @@
 #include "core/agent/robot.hpp"
 #include "core/color/color_map.hpp"
 #include "core/learning/sample_extraction.hpp"
+#include "core/localization/particle_filter.hpp"
 #include "core/world/pose.hpp"
 
 #include <optional>
@@ -25,6 +26,10 @@ class PoseTracker {
   virtual world::Pose2D pose() const = 0;
   virtual PoseUncertainty uncertainty() const = 0;
 };
+
+// A particle filter's estimate as a tracker's uncertainty: the larger position sd of its covariance (the major
+// axis) and its heading sd.
+PoseUncertainty filter_spread(const localization::PoseEstimate& estimate);
 
 // How fast odometry's error grows (one sigma): for legs that slip, a share of the distance walked and turned.
 // The defaults are an ERS-7 walk's (slip of 6% of the distance, 8% of the turn, drift of 3.4° a metre).

@@ -186,6 +186,10 @@ bool ObjectRecognizer::touches_border(const Region& region) const {
          region.max_y == intrinsics_.height - 1;
 }
 
+bool ObjectRecognizer::touches_side(const Region& region) const {
+  return region.min_x == 0 || region.max_x == intrinsics_.width - 1;
+}
+
 double ObjectRecognizer::camera_height_tolerance(double distance_mm) const {
   return options_.camera_height_tolerance_mm + options_.camera_height_tolerance_per_mm * distance_mm;
 }
@@ -246,6 +250,7 @@ void ObjectRecognizer::find_beacons(std::span<const Region> regions, const color
         detection.bands[1] = coverage_of(labels, upper, top_color);
         detection.band_count = 2;
         detection.clipped = clipped;
+        detection.cut_at_side = touches_side(p) || touches_side(o);
         detection.measurement = body_range_bearing(*ranging, beacon.radius_mm);
         const double measured_height = beacon.bands[1].top_mm - beacon.bands[0].bottom_mm;
         detection.range_sd_mm = range_error_per_pixel(intrinsics_, ranging->distance_mm, measured_height);
@@ -309,6 +314,7 @@ void ObjectRecognizer::find_goals(std::span<const Region> regions, const color::
       best.bands[0] = coverage_of(labels, region, color);
       best.band_count = 1;
       best.clipped = clipped;
+      best.cut_at_side = touches_side(region);
       best.measurement = body_range_bearing(*ranging, 0.5 * goal.depth_mm);
       best.range_sd_mm = range_error_per_pixel(intrinsics_, ranging->distance_mm, goal.height_mm);
       const double fill_fit = std::min(1.0, fill_ratio(region) / kRectangleFill);
@@ -355,6 +361,7 @@ void ObjectRecognizer::find_ball(std::span<const Region> regions, const color::L
     best.bands[0] = coverage_of(labels, region, FieldColor::Orange);
     best.band_count = 1;
     best.clipped = clipped;
+    best.cut_at_side = touches_side(region);
     best.measurement = world::range_bearing({}, centre->head<2>());
     // Ground contact: one row moves the centre by about D² / (f · camera height above the centre).
     best.range_sd_mm = range_error_per_pixel(intrinsics_, centre->head<2>().norm(),

@@ -40,6 +40,9 @@ struct Detection {
   world::RangeBearing measurement;   // from the body centre to the object's footprint centre; bearing left positive
   double range_sd_mm = 0;            // the range error of a one-row error in the object's image height
   bool clipped = false;              // touches the image border, so part of it is out of view
+  // Touches the left or right border: its centre may be out of view, so its bearing is that of the visible part
+  // (goals 0.7–2.5 m away cut at the side: 8.3° off on average, up to 26°, against 1.5° in full view).
+  bool cut_at_side = false;
 
   std::span<const ColorCoverage> coverage() const { return {bands.data(), static_cast<std::size_t>(band_count)}; }
 };
@@ -107,6 +110,7 @@ class ObjectRecognizer {
   void find_carpet(std::span<const Region> regions, const color::LabelImage& labels, FrameObjects& out) const;
   void find_line_points(const color::LabelImage& labels, FrameObjects& out) const;
   bool touches_border(const Region& region) const;
+  bool touches_side(const Region& region) const;
   // Whether a yellow or blue region is a beacon's band rather than a goal: white pole below, pink beside.
   bool stands_on_pole(const color::LabelImage& labels, const Region& region) const;
   bool borders_pink(std::span<const Region> regions, const Region& region) const;

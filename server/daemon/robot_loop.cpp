@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/agent/corrected_robot.hpp"
+#include "core/agent/light_doubt_guard.hpp"
 #include "core/agent/localizing_robot.hpp"
 #include "core/learning/camera_calibration.hpp"
 #include "core/vision/pipeline.hpp"
@@ -116,7 +117,7 @@ class RobotLoop::Run final : public LearningObserver {
         pacer_(paced_ ? loop.options_.speed : 1.0),
         timed_robot_(loop.robot_),
         camera_(timed_robot_),
-        localizer_(camera_, loop.world_.field),
+        localizer_(camera_, loop.world_.field, loop.options_.localizer),
         rng_(loop.options_.seed),
         learner_(localizer_, loop.planner_, loop.options_.session, loop.options_.min_adapter_session_interval_s, rng_, *this) {
     if (loop.world_.start_pose) {
@@ -262,6 +263,7 @@ class RobotLoop::Run final : public LearningObserver {
       // Algorithm 1 after the frame; its new-illumination branch runs a learning session in here.
       const agent::AdaptationStep adapted =
           adapter_->observe(frame.image, localizer_.vision().labels(), *step->objects, frame.time_s);
+      light_doubt_.after_observe(adapted, localizer_, rng_);
       handle_adaptation(adapted, frame.time_s);
     }
     store_revision_when_due(frame.time_s);
@@ -632,6 +634,7 @@ class RobotLoop::Run final : public LearningObserver {
   CaptureTimedRobot timed_robot_;
   agent::VignettingCorrectedRobot camera_;
   agent::LocalizingRobot localizer_;
+  agent::LightDoubtGuard light_doubt_;
   std::mt19937_64 rng_;
   SessionLearner learner_;
   std::unique_ptr<agent::IlluminationAdapter> adapter_;

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "core/agent/illumination_adapter.hpp"
+#include "core/agent/localizing_robot.hpp"
 #include "core/agent/robot.hpp"
 #include "core/learning/learning_session.hpp"
 #include "core/world/field.hpp"
@@ -30,6 +31,13 @@ struct LoopOptions {
   bool wander = true;                    // walk a square and sweep the head when not learning
   std::uint64_t seed = 1;                // of the particle filter's and the learning sessions' generator
   std::size_t max_streamed_particles = 200;  // the snapshot carries an even subsample of the filter's particles
+  // The robot's own localization: the landmarks and the painted lines (a learning session starts from its
+  // belief, and the lines keep it within centimetres where landmarks alone drifted by decimetres).
+  agent::LocalizingRobotOptions localizer = [] {
+    agent::LocalizingRobotOptions lines_and_landmarks;
+    lines_and_landmarks.use_lines = true;
+    return lines_and_landmarks;
+  }();
   agent::IlluminationAdapterOptions adapter;  // Algorithm 1 (mode, 0.5 s test period, minor-change detector)
   // A minor revision of the map in use is stored at most this often (robot time), and when the loop leaves it.
   double revision_period_s = 5.0;

@@ -123,5 +123,49 @@ TEST(VisionOnSimulatorFrames, FindsTheLandmarksWithAccurateRangeAndBearingThroug
   EXPECT_LE(mean(goals.bearing_error_deg), 1.5);
 }
 
+// Goals 0.7–2.5 m away, in front of the robot, the head panned so that many are cut by the image's side: the
+// recognizer marks exactly those whose box touches the left or right border, and their bearing (the visible
+// part's centroid) is far off the goal's centre, which is why localization does not use them
+// (localization::landmark_observations).
+TEST(VisionOnSimulatorFrames, MarksGoalsCutAtTheSideWhoseBearingIsTheVisiblePartsOnly) {
+  const scenario::Scenario scenario = scenario::load_scenario(std::string(AUTOCOLOR_SCENARIO_DIR) + "/default.json");
+  const color::ColorMap map = test::train_baseline_map(scenario, 30, 1);
+  sim::FrameSimulator simulator(scenario);
+  VisionPipeline pipeline(scenario.field, simulator.intrinsics());
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> range(700, 2500), side(-1.0, 1.0), pan(-0.9, 0.9);
+  std::vector<double> cut_error_deg, whole_error_deg;
+  sim::SimulatedFrame frame;
+  for (std::size_t index = 0; index < scenario.field.objects.size(); ++index) {
+    const world::FieldObject& goal = scenario.field.objects[index];
+    if (goal.kind != world::ObjectKind::Goal) continue;
+    const double into_field = std::atan2(-goal.position.y(), -goal.position.x());
+    for (int i = 0; i < 40; ++i) {
+      const double r = range(rng), angle = into_field + side(rng);
+      const Eigen::Vector2d at = goal.position + r * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      const world::Pose2D pose{at.x(), at.y(), std::atan2(goal.position.y() - at.y(), goal.position.x() - at.x())};
+      const world::HeadAngles head{pan(rng), -0.1};
+      simulator.render(world::camera_pose(pose, head), scenario.lighting.at(0.0), rng, frame);
+      for (const Detection& detection : pipeline.process(frame.image, map, head).detections) {
+        const bool touches_side = detection.box.x == 0 || detection.box.br().x == simulator.intrinsics().width;
+        EXPECT_EQ(detection.cut_at_side, touches_side);
+        if (detection.object_index != static_cast<int>(index)) continue;
+        const double error = world::rad_to_deg(std::abs(
+            world::normalize_angle(detection.measurement.bearing - world::range_bearing(pose, goal.position).bearing)));
+        (detection.cut_at_side ? cut_error_deg : whole_error_deg).push_back(error);
+      }
+    }
+  }
+  std::printf("goals cut at the side %zu, |bearing err| mean %.2f max %.2f deg; whole %zu, mean %.2f deg\n",
+              cut_error_deg.size(), mean(cut_error_deg), percentile(cut_error_deg, 1.0), whole_error_deg.size(),
+              mean(whole_error_deg));
+  // Measured (seed 3): 48 cut goals, bearing off by 8.3° on average (up to 26°), 17 whole ones 1.5°; the
+  // filter's bearing noise is 4°.
+  ASSERT_GE(cut_error_deg.size(), 20u);
+  ASSERT_GE(whole_error_deg.size(), 10u);
+  EXPECT_GT(mean(cut_error_deg), 6.0);
+  EXPECT_LE(mean(whole_error_deg), 2.5);
+}
+
 }  // namespace
 }  // namespace autocolor::vision

@@ -3,6 +3,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "core/agent/light_doubt_guard.hpp"
 #include "core/agent/localizing_robot.hpp"
 #include "server/cli/experiments/adaptation_setup.hpp"
 
@@ -90,6 +91,7 @@ Table3Trial run_trial(const scenario::Scenario& base, int ball_index, const Tabl
   adapter_options.mode = condition.adapt;
   agent::IlluminationAdapter adapter(known, 0, adapter_options);
 
+  agent::LightDoubtGuard light_doubt;
   Table3Trial trial;
   trial.condition = condition;
   trial.illuminant = light.name;
@@ -97,6 +99,7 @@ Table3Trial run_trial(const scenario::Scenario& base, int ball_index, const Tabl
   const auto reached = [&](const agent::LocalizedFrame& step) {
     const agent::AdaptationStep adapted =
         adapter.observe(step.frame.image, localizer.vision().labels(), *step.objects, step.frame.time_s);
+    light_doubt.after_observe(adapted, localizer, rng);
     for (const agent::AdaptationEvent& event : adapted.events) {
       trial.minor_updates += event.kind == agent::AdaptationEventKind::kMinorUpdate;
       trial.switches += event.kind == agent::AdaptationEventKind::kSwitch;

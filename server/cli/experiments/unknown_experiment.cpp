@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/agent/confirmation_look.hpp"
+#include "core/agent/light_doubt_guard.hpp"
 #include "core/agent/localizing_robot.hpp"
 #include "core/learning/known_color_tracker.hpp"
 #include "core/learning/structure_plan.hpp"
@@ -153,6 +154,7 @@ UnknownLightResult run_unknown_light_experiment(const scenario::Scenario& base, 
   SessionLearner learner(localizer, base.field, options.session, planner ? &*planner : nullptr, rng);
   agent::IlluminationAdapter adapter({std::move(known)}, 0, options.adapter, &learner);
 
+  agent::LightDoubtGuard light_doubt;
   UnknownLightResult result;
   while (robot.now() < options.end_s) {
     robot.set_head(options.scan.at(robot.now()));
@@ -161,6 +163,7 @@ UnknownLightResult run_unknown_light_experiment(const scenario::Scenario& base, 
     const double time_s = step->frame.time_s;
     const agent::AdaptationStep adapted =
         adapter.observe(step->frame.image, localizer.vision().labels(), *step->objects, time_s);
+    light_doubt.after_observe(adapted, localizer, rng);
     for (const agent::AdaptationEvent& event : adapted.events) {
       result.events.push_back(event);
       if (event.kind == agent::AdaptationEventKind::kNewIllumination && !result.detected) {
