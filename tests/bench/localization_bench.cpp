@@ -1,11 +1,14 @@
 // The particle filter's per-frame step with 500 particles: predict (odometry with noise), update (likelihood of
-// three landmarks, resampling) and both; beside the predict, the textbook one with std::normal_distribution.
+// three landmarks, resampling) and both; beside the predict, the textbook one with std::normal_distribution;
+// beside the landmark update, the line-point update the daemon and the learning sessions add to it.
 #include <random>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 
+#include "core/localization/line_map.hpp"
 #include "core/localization/particle_filter.hpp"
+#include "core/world/field.hpp"
 
 namespace {
 
@@ -57,6 +60,20 @@ void BM_ParticleFilter_UpdateThreeLandmarks(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_ParticleFilter_UpdateThreeLandmarks)->Arg(500)->Arg(2000);
+
+// 64 points seen on the lines ahead of a robot at the centre circle (the pipeline keeps at most 256 a frame).
+void BM_ParticleFilter_UpdateLines(benchmark::State& state) {
+  std::mt19937_64 rng(4);
+  auto filter = converged_filter(rng, static_cast<int>(state.range(0)));
+  world::FieldStructure field;
+  world::add_standard_lines(field);
+  const localization::LineMap lines(field);
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i < 64; ++i) points.emplace_back(600 + 10 * i, -300 + 10 * i);  // along a 45° stretch ahead
+  for (auto _ : state) filter.update_lines(points, lines, rng);
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_ParticleFilter_UpdateLines)->Arg(500);
 
 void BM_ParticleFilter_PredictUpdateEstimate(benchmark::State& state) {
   std::mt19937_64 rng(3);
