@@ -6,7 +6,6 @@
 // error from the first planned move.
 
 #include <random>
-#include <vector>
 
 #include "core/agent/localizing_robot.hpp"
 #include "core/learning/pose_tracker.hpp"
