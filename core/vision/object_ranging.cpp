@@ -4,15 +4,18 @@
 
 namespace autocolor::vision {
 
+double ray_elevation_tan(const world::CameraIntrinsics& intrinsics, const world::CameraPose& camera_in_robot, double u,
+                         double v) {
+  // The ray's own horizontal norm handles a tilted column.
+  const Eigen::Vector3d ray = world::pixel_ray(intrinsics, camera_in_robot, u, v);
+  return ray.z() / ray.head<2>().norm();
+}
+
 std::optional<EdgeRanging> range_from_edges(const world::CameraIntrinsics& intrinsics,
                                             const world::CameraPose& camera_in_robot, double u,
                                             std::span<const HeightEdge> edges) {
   if (edges.empty()) return std::nullopt;
-  // tan of each edge's elevation seen from the camera; each ray's own horizontal norm handles a tilted column.
-  auto elevation_tan = [&](const HeightEdge& edge) {
-    const Eigen::Vector3d ray = world::pixel_ray(intrinsics, camera_in_robot, u, edge.v);
-    return ray.z() / ray.head<2>().norm();
-  };
+  auto elevation_tan = [&](const HeightEdge& edge) { return ray_elevation_tan(intrinsics, camera_in_robot, u, edge.v); };
   const double camera_height = camera_in_robot.position.z();
   EdgeRanging result;
   result.camera_xy = camera_in_robot.position.head<2>();

@@ -25,6 +25,10 @@ struct EdgeRanging {
   Eigen::Vector2d camera_xy = Eigen::Vector2d::Zero();  // camera position in the robot frame, mm
 };
 
+// The tangent of the elevation of the ray through pixel (u, v): its rise per millimetre of horizontal travel.
+double ray_elevation_tan(const world::CameraIntrinsics& intrinsics, const world::CameraPose& camera_in_robot, double u,
+                         double v);
+
 // The horizontal distance at which the edges seen in column `u` lie on one vertical line. With two or more edges
 // it uses the pair farthest apart in height (D = Δh / Δtan α: independent of the camera height); with one it
 // uses the camera height (D = (h − z_c) / tan α). Nothing when the geometry is degenerate (edges at one

@@ -301,6 +301,15 @@ void ObjectRecognizer::find_goals(std::span<const Region> regions, const color::
       const double height_error = std::abs(ranging->camera_height_mm - camera_.position.z());
       const double tolerance = camera_height_tolerance(ranging->distance_mm);
       if (edge_count >= 2 && height_error > tolerance) continue;
+      if (edge_count == 1) {
+        // Cut at the top (bottom), the part in view still lies below the goal's top (above the carpet) at the
+        // range its one edge gives. A taller thing off the field in goal colors (a table under tungsten light)
+        // fails this; without it, it passed for a goal whose top is out of view.
+        const double cut_row = column.bottom_in_view ? column.top : column.bottom;
+        const double reached = camera_.position.z() +
+                               ranging->distance_mm * ray_elevation_tan(intrinsics_, camera_, u, cut_row);
+        if (reached > goal.height_mm + tolerance || reached < -tolerance) continue;
+      }
       if (stands_on_pole(labels, region) || borders_pink(regions, region)) continue;  // a beacon's band
       if (!rests_on_carpet(labels, region)) continue;
       // Seen from any side the goal is no wider than its diagonal.

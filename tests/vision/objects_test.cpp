@@ -228,6 +228,45 @@ TEST(ObjectRecognizer, ClutterOffTheFieldAndSpeckleOnItDoNotBecomeObjects) {
   EXPECT_LE(false_detections, scenes / 50);  // at most one frame in fifty sees a ghost
 }
 
+// Close in front of a goal with the head down, its top is out of view: it is still the goal, ranged from its
+// bottom edge. A taller block in the goal's color standing on the floor (a table off the field that tungsten
+// light turns goal-yellow) looks the same in the image except that, at the range its bottom edge gives, it
+// reaches far above a goal's top: it is not a goal.
+TEST(ObjectRecognizer, AGoalCutAtTheTopIsFoundAndATallerBlockIsNot) {
+  const world::FieldStructure field = test::legged_league_field();
+  const int yellow_goal = 4;
+  ASSERT_EQ(field.objects[yellow_goal].id, "goal-yellow");
+  int cut_at_top = 0, found = 0;
+  for (double range = 1000; range <= 2400; range += 100) {
+    for (double tilt : {-0.42, -0.5, -0.58}) {
+      const world::Pose2D pose{2700 - range, 0, 0};
+      const world::HeadAngles head{0, tilt};
+      const test::LabelScene scene = test::render_label_scene(field, kErs7, world::camera_pose(pose, head));
+      const cv::Rect box = cv::boundingRect(scene.object_index == yellow_goal);
+      const bool top_cut_only = box.y == 0 && box.br().y < kErs7.height && box.x > 0 && box.br().x < kErs7.width;
+      if (!top_cut_only) continue;
+      ++cut_at_top;
+      for (const Detection& d : recognize(field, scene.labels, head)) found += d.object_index == yellow_goal;
+    }
+  }
+  std::printf("goals cut at the top: %d found of %d\n", found, cut_at_top);
+  EXPECT_GE(cut_at_top, 20);
+  EXPECT_EQ(found, cut_at_top);
+
+  // The block: 130 columns wide from the image's top down to carpet 1.5 m ahead, as the table was seen.
+  const world::HeadAngles level{0, 0};
+  const world::CameraPose camera = world::camera_pose({}, level);
+  const double range = 1500;
+  const Eigen::Vector2d contact = *world::project(kErs7, camera, camera.position + Eigen::Vector3d(range, 0, -camera.position.z()));
+  const Eigen::Vector2d goal_top = *world::project(kErs7, camera, camera.position + Eigen::Vector3d(range, 0, 300 - camera.position.z()));
+  ASSERT_GT(goal_top.y(), 20) << "a goal's top at this range lies well inside the image";
+  color::LabelImage labels(kErs7.height, kErs7.width, color::kUnknownLabel);
+  const int contact_row = static_cast<int>(std::lround(contact.y()));
+  labels.rowRange(contact_row, kErs7.height).setTo(color::label_of(FieldColor::Green));
+  labels(cv::Rect(39, 0, 130, contact_row)).setTo(color::label_of(FieldColor::Yellow));
+  EXPECT_TRUE(recognize(field, labels, level).empty());
+}
+
 TEST(ObjectRecognizer, LinePointsLieOnThePaintedLines) {
   const world::FieldStructure field = test::legged_league_field();
   ObjectRecognizer recognizer(field, kErs7);
