@@ -78,18 +78,25 @@ constexpr double kMaxDiscFill = 0.9;
 constexpr int kSmallestRoundDiameter = 6;                  // pixels
 constexpr int kEdgeColumnsHalfWidth = 2;                   // a goal's edges are read in 5 columns about its centroid
 
-// Whether carpet (green or white) lies below `region` in at least half its columns, as for a thing on the floor;
-// up to `shadow_rows` unlabelled rows (its shadow: carpet too dark for green) may lie between them.
-bool carpet_below(const color::LabelImage& labels, const Region& region, int shadow_rows) {
+// What may lie between a thing's region and the carpet below it, and what counts as the carpet.
+enum class Contact {
+  ShadowThenCarpet,  // unlabelled rows (its shadow: carpet too dark for green), then green or a white line
+  LineThenGreen,     // unlabelled or white rows (the line it stands on), then green
+};
+
+// Whether the carpet lies below `region` in at least half its columns, as for a thing on the floor, with up to
+// `gap_rows` rows between them as `contact` allows.
+bool carpet_below(const color::LabelImage& labels, const Region& region, int gap_rows, Contact contact) {
   const int below = region.max_y + 1;
   if (below >= labels.rows) return true;  // the contact is out of view: nothing to check
   const auto green = label_of(FieldColor::Green), white = label_of(FieldColor::White);
-  const int last = std::min(labels.rows - 1, below + shadow_rows);
+  const bool white_is_gap = contact == Contact::LineThenGreen;
+  const int last = std::min(labels.rows - 1, below + gap_rows);
   int carpet = 0;
   for (int x = region.min_x; x <= region.max_x; ++x) {
     int y = below;
-    while (y < last && labels(y, x) == color::kUnknownLabel) ++y;
-    carpet += labels(y, x) == green || labels(y, x) == white;
+    while (y < last && (labels(y, x) == color::kUnknownLabel || (white_is_gap && labels(y, x) == white))) ++y;
+    carpet += labels(y, x) == green || (!white_is_gap && labels(y, x) == white);
   }
   return 2 * carpet >= region.width();
 }
@@ -167,8 +174,13 @@ bool ObjectRecognizer::stands_on_pole(const color::LabelImage& labels, const Reg
   return 2 * inside >= region.width() && 4 * outside < std::max(outside_span, 1);
 }
 
-bool ObjectRecognizer::rests_on_carpet(const color::LabelImage& labels, const Region& region) const {
-  return carpet_below(labels, region, 0);
+bool ObjectRecognizer::stands_on_goal_line(const color::LabelImage& labels, const Region& region,
+                                          double distance_mm) const {
+  // The line's rows at that range (a row spans D² / (f·h) mm of carpet), two of slack, then green. Floor off the
+  // field that the map calls white (gray, under tungsten light) is much wider than a line at any range.
+  const double line_rows =
+      structure_.line_width_mm * intrinsics_.fy() * camera_.position.z() / (distance_mm * distance_mm);
+  return carpet_below(labels, region, static_cast<int>(std::ceil(line_rows)) + 2, Contact::LineThenGreen);
 }
 
 bool ObjectRecognizer::borders_pink(std::span<const Region> regions, const Region& region) const {
@@ -311,7 +323,7 @@ void ObjectRecognizer::find_goals(std::span<const Region> regions, const color::
         if (reached > goal.height_mm + tolerance || reached < -tolerance) continue;
       }
       if (stands_on_pole(labels, region) || borders_pink(regions, region)) continue;  // a beacon's band
-      if (!rests_on_carpet(labels, region)) continue;
+      if (!stands_on_goal_line(labels, region, ranging->distance_mm)) continue;
       // Seen from any side the goal is no wider than its diagonal.
       const double widest = intrinsics_.fx() * std::hypot(goal.width_mm, goal.depth_mm) / ranging->distance_mm;
       if (region.width() > options_.max_size_mismatch * widest) continue;
@@ -358,7 +370,7 @@ void ObjectRecognizer::find_ball(std::span<const Region> regions, const color::L
     if (!centre) continue;  // above the horizon: not a ball on the carpet
     const double distance = (*centre - camera_.position).norm();
     // The ball's own shadow lies right under it and no map labels it green: up to its height of it.
-    if (distance > max_distance_mm_ || !carpet_below(labels, region, region.height())) continue;
+    if (distance > max_distance_mm_ || !carpet_below(labels, region, region.height(), Contact::ShadowThenCarpet)) continue;
     const double expected_diameter = intrinsics_.fx() * 2 * ball.radius_mm / distance;
     const double size_fit = size_score(std::max(region.width(), region.height()), expected_diameter,
                                        options_.max_size_mismatch);

@@ -114,8 +114,8 @@ class ObjectRecognizer {
   // Whether a yellow or blue region is a beacon's band rather than a goal: white pole below, pink beside.
   bool stands_on_pole(const color::LabelImage& labels, const Region& region) const;
   bool borders_pink(std::span<const Region> regions, const Region& region) const;
-  // Whether carpet (green or white) lies right below a goal's or the ball's region, as for a thing on the floor.
-  bool rests_on_carpet(const color::LabelImage& labels, const Region& region) const;
+  // Whether a goal's region, ranged at `distance_mm`, stands on the carpet: at most its goal line between them.
+  bool stands_on_goal_line(const color::LabelImage& labels, const Region& region, double distance_mm) const;
   double camera_height_tolerance(double distance_mm) const;
 
   world::FieldStructure structure_;

@@ -267,6 +267,38 @@ TEST(ObjectRecognizer, AGoalCutAtTheTopIsFoundAndATallerBlockIsNot) {
   EXPECT_TRUE(recognize(field, labels, level).empty());
 }
 
+// A goal stands on its goal line: below its region the line's few rows, then green. A goal-shaped block off the
+// field (a box that tungsten light turns goal-yellow) stands on the floor beyond the carpet's edge, which a map
+// may call white (gray under that light): not a goal, however goal-like its shape at that range.
+TEST(ObjectRecognizer, AGoalStandsOnItsLineNotOnAFloorTheMapCallsWhite) {
+  const world::FieldStructure field = test::legged_league_field();
+  const world::HeadAngles level{0, 0};
+  const world::CameraPose camera = world::camera_pose({}, level);
+  const double range = 1500;
+  auto row_at = [&](double distance, double height) {
+    const Eigen::Vector3d point = camera.position + Eigen::Vector3d(distance, 0, height - camera.position.z());
+    return static_cast<int>(std::lround(world::project(kErs7, camera, point)->y()));
+  };
+  const int top = row_at(range, 300), contact = row_at(range, 0);
+  const int width = static_cast<int>(std::lround(kErs7.fx() * 800 / range));
+  auto scene = [&](double white_mm) {
+    color::LabelImage labels(kErs7.height, kErs7.width, color::kUnknownLabel);
+    const int green_from = row_at(range - white_mm, 0);
+    labels.rowRange(contact, green_from).setTo(color::label_of(FieldColor::White));
+    labels.rowRange(green_from, kErs7.height).setTo(color::label_of(FieldColor::Green));
+    labels(cv::Rect((kErs7.width - width) / 2, top, width, contact - top)).setTo(color::label_of(FieldColor::Yellow));
+    return labels;
+  };
+  const auto on_line = recognize(field, scene(field.line_width_mm), level);
+  ASSERT_EQ(on_line.size(), 1u);
+  EXPECT_EQ(field.objects[static_cast<std::size_t>(on_line[0].object_index)].id, "goal-yellow");
+  // From the body centre: the camera's reach ahead of it, the range, half the goal's depth.
+  EXPECT_NEAR(on_line[0].measurement.range, camera.position.x() + range + 150, 0.05 * range);
+  const int floor_rows = row_at(range - 600, 0) - contact;
+  ASSERT_GE(floor_rows, 8) << "600 mm of floor spans rows enough to tell from a line";
+  EXPECT_TRUE(recognize(field, scene(600), level).empty());
+}
+
 TEST(ObjectRecognizer, LinePointsLieOnThePaintedLines) {
   const world::FieldStructure field = test::legged_league_field();
   ObjectRecognizer recognizer(field, kErs7);
