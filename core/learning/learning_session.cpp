@@ -90,7 +90,7 @@ class Session {
 
   // Samples `color` in one frame into `samples`, keeping the outcome's counts. `exact_pose`: the robot has not
   // moved from the known start pose, so the pose is certain whatever the tracker's spread.
-  // At a planned pose the same frame also gives white (the lines seen from there) to the white pool.
+  // At a planned pose the same frame also gives white (the lines and poles seen from there) to the white pool.
   void sample_frame(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples,
                     const std::optional<world::Pose2D>& exact_pose = std::nullopt) {
     const agent::CameraFrame seen = frame();
@@ -173,7 +173,7 @@ class Session {
     finish(outcome, samples);
   }
 
-  // White seen from one pose covers too few of its looks (near and far lines): when the start scan found
+  // White seen from one pose covers too few of its looks (near and far lines, poles): when the start scan found
   // little white, every planned pose adds its white to the pool and white is refitted on all of it. A scan with
   // plenty of white (taken at the exact start pose) is kept: refits on pooled samples then only lost recall.
   bool pools_white() const { return scanned_white_samples_ < options_.trusted_scanned_white_samples; }

@@ -48,7 +48,7 @@ struct StepOutcome {
 
 struct SessionOptions {
   std::vector<double> scan_pans_rad = {-1.2, -0.8, -0.4, 0.0, 0.4, 0.8, 1.2};
-  std::vector<double> scan_tilts_rad = {-0.2, -0.6};  // far lines and near (wide lines, carpet)
+  std::vector<double> scan_tilts_rad = {-0.2, -0.6};  // far (poles, lines) and near (wide lines, carpet)
   int frames_per_scan_pan = 2;
   int frames_per_look = 4;
   int max_settle_frames = 30;           // the head reaches its target within this many frames, or looks anyway
@@ -66,7 +66,7 @@ struct SessionOptions {
   int max_corrective_walks = 2;
   double arrival_tolerance_mm = 150, arrival_tolerance_rad = 0.17;
   int max_relooks = 1;  // looks again after looking around when a look gave too few samples
-  // Each planned pose's frames also add white (the lines) to the scanned white samples, and white is refitted
+  // Each planned pose's frames also add white (lines, poles) to the scanned white samples, and white is refitted
   // on them all, when the extraction needed at most this margin (the pose was known well there).
   int max_pooled_white_margin_px = 4;
   // A start scan with at least this many white samples is kept as white's model and nothing is pooled (in the

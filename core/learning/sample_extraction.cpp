@@ -85,12 +85,15 @@ std::string registration_tag(const ExtractionResult& result) {
 
 std::vector<Surface> surfaces_of_color(const world::FieldStructure& field, FieldColor color) {
   if (color == FieldColor::Green) return {Surface::carpet()};
-  // White from the lines only. A beacon's pole is a few pixels wide: a belief a few centimetres off puts its
-  // region on the wall behind, which is gray (white's chroma under tungsten light) or on the band above. From
-  // beliefs 50 mm / 1.5° off under 2800 K, scans that sampled the poles taught white the wall and more than 10%
-  // of yellow in 9 of 16 starts, the lines alone in 1; from exact poses, neither in any.
-  if (color == FieldColor::White) return {Surface::line()};
   std::vector<Surface> surfaces;
+  if (color == FieldColor::White) {
+    // The lines, and the beacons' poles (white below their bands).
+    surfaces.push_back(Surface::line());
+    for (std::size_t i = 0; i < field.objects.size(); ++i)
+      if (field.objects[i].kind == world::ObjectKind::Beacon)
+        surfaces.push_back(Surface::part(static_cast<int>(i), Surface::kBelowBands));
+    return surfaces;
+  }
   for (std::size_t i = 0; i < field.objects.size(); ++i)
     for (std::size_t band = 0; band < field.objects[i].bands.size(); ++band)
       if (field.objects[i].bands[band].color == color)

@@ -92,10 +92,10 @@ struct ExtractionResult {
   bool ok() const { return rejection == Rejection::None; }
 };
 
-// Tries every surface of `color` in the structure (the carpet for green, the lines for white, each object band
-// of that color otherwise) and returns the one giving the most samples, or, when none gives any, the rejection of
-// the one with the largest silhouette in view. `known` is the map of the colors learned so far (nullptr for
-// none); its labels are matched to field colors by name, and only labels with a model count as known.
+// Tries every surface of `color` in the structure (the carpet for green, the lines and the beacons' poles for
+// white, each object band of that color otherwise) and returns the one giving the most samples, or, when none gives any, the rejection
+// of the one with the largest silhouette in view. `known` is the map of the colors learned so far (nullptr for none); its labels
+// are matched to field colors by name, and only labels with a model count as known.
 ExtractionResult extract_color_samples(const world::FieldStructure& field, const world::CameraIntrinsics& intrinsics,
                                        const BelievedView& view, const color::YccImage& frame, FieldColor color,
                                        const color::ColorMap* known, const ExtractionOptions& options = {});
