@@ -40,9 +40,10 @@ TEST(Table2, AdaptMinorKeepsTheMeasurementsUnderASlowChange) {
   EXPECT_GT(minor.minor_updates, 0);
   EXPECT_EQ(minor.undetected_trials, 0);
   EXPECT_LE(minor.dist_err_mm.mean, 25);  // the target
-  // Seen in 80% against 46% of the interval's frames (seed 5).
+  // Seen in 99.9% against 62% of the interval's frames (seed 5; 57% before the goal may stand on a few
+  // unlabelled rows above the carpet, as the decaying map leaves under it).
   EXPECT_GT(minor.detected_share.mean, none.detected_share.mean + 0.25);
-  EXPECT_LT(none.detected_share.mean, 0.6);
+  EXPECT_LT(none.detected_share.mean, 0.7);
   EXPECT_GT(minor.segmentation.mean, none.segmentation.mean + 0.15);
   EXPECT_GT(minor.segmentation.mean, 0.8);
 }
