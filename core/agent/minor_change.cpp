@@ -29,6 +29,7 @@ MinorChangeDetector::MinorChangeDetector(const MinorChangeOptions& options) : op
     window.samples.reserve(options_.max_samples);
   }
   changed_.reserve(color::kFieldColorCount);
+  spans_.reserve(kMaxSpans);
 }
 
 double MinorChangeDetector::ratio_share(std::size_t key, double ratio) {
@@ -47,24 +48,51 @@ double MinorChangeDetector::reference_share(BandReference& reference, double rat
 }
 
 void MinorChangeDetector::collect(ColorWindow& window, const color::YccImage& frame, const color::LabelImage& labels,
-                                  const cv::Rect& box, color::Label label) const {
-  const cv::Rect region = inner_region(box, options_.region_margin, frame.size());
-  if (region.empty()) return;
+                                  std::span<const vision::RowSpan> spans, color::Label label) const {
+  std::size_t area = 0;
+  for (const vision::RowSpan& span : spans) area += static_cast<std::size_t>(span.end - span.begin);
+  if (area == 0) return;
   const std::size_t budget = options_.max_samples / static_cast<std::size_t>(options_.window_frames);
-  const std::size_t area = static_cast<std::size_t>(region.area());
   const std::size_t stride = std::max<std::size_t>(1, area / budget);
-  for (std::size_t i = 0; i < area; i += stride) {
-    const int row = region.y + static_cast<int>(i / static_cast<std::size_t>(region.width));
-    const int col = region.x + static_cast<int>(i % static_cast<std::size_t>(region.width));
-    const color::Label pixel_label = labels(row, col);
-    if (pixel_label != label && pixel_label != color::kUnknownLabel) continue;
-    if (window.samples.size() < options_.max_samples) {
-      window.samples.push_back(frame(row, col));
-    } else {
-      window.samples[window.next_sample] = frame(row, col);
-      window.next_sample = (window.next_sample + 1) % options_.max_samples;
+  // Every stride-th pixel of the spans read as one sequence, so the samples spread over all of them.
+  std::size_t position = 0;  // of the span's first pixel in that sequence
+  for (const vision::RowSpan& span : spans) {
+    const std::size_t first = (stride - position % stride) % stride;
+    position += static_cast<std::size_t>(span.end - span.begin);
+    for (int col = span.begin + static_cast<int>(first); col < span.end; col += static_cast<int>(stride)) {
+      const color::Label pixel_label = labels(span.row, col);
+      if (pixel_label != label && pixel_label != color::kUnknownLabel) continue;
+      if (window.samples.size() < options_.max_samples) {
+        window.samples.push_back(frame(span.row, col));
+      } else {
+        window.samples[window.next_sample] = frame(span.row, col);
+        window.next_sample = (window.next_sample + 1) % options_.max_samples;
+      }
     }
   }
+}
+
+void MinorChangeDetector::collect_box(ColorWindow& window, const color::YccImage& frame,
+                                      const color::LabelImage& labels, const cv::Rect& box, color::Label label) {
+  const cv::Rect region = inner_region(box, options_.region_margin, frame.size());
+  spans_.clear();
+  for (int row = region.y; row < region.y + region.height; ++row) spans_.push_back({row, region.x, region.br().x});
+  collect(window, frame, labels, spans_, label);
+}
+
+void MinorChangeDetector::collect_carpet(ColorWindow& window, const color::YccImage& frame,
+                                         const color::LabelImage& labels, const vision::CarpetObservation& carpet) {
+  // The rows shrunk as a band's box is: the margin of their count off the top and bottom, of each row's width
+  // off its ends (the carpet's edge mixes in the wall, a line's edge the line).
+  const auto count = static_cast<int>(carpet.rows.size());
+  const int skip = static_cast<int>(std::floor(options_.region_margin * count));
+  spans_.clear();
+  for (int i = skip; i < count - skip; ++i) {
+    const vision::RowSpan& row = carpet.rows[static_cast<std::size_t>(i)];
+    const int cut = static_cast<int>(std::floor(options_.region_margin * (row.end - row.begin)));
+    if (row.end - row.begin > 2 * cut) spans_.push_back({row.row, row.begin + cut, row.end - cut});
+  }
+  collect(window, frame, labels, spans_, color::label_of(FieldColor::Green));
 }
 
 void MinorChangeDetector::push(ColorWindow& window, bool below) {
@@ -91,17 +119,17 @@ std::span<const FieldColor> MinorChangeDetector::observe(const color::YccImage& 
       const color::Label label = color::label_of(band.color);
       share_sum_[label] += share;
       ++share_count_[label];
-      collect(colors_[label], frame, labels, band.box, label);
+      collect_box(colors_[label], frame, labels, band.box, label);
     }
   }
-  if (options_.track_carpet && objects.carpet.largest.box_pixels > 0) {
-    const vision::ColorCoverage& carpet = objects.carpet.largest;
+  const vision::CarpetObservation& carpet = objects.carpet;
+  if (options_.track_carpet && carpet.green_pixels > 0) {
     const double share = reference_share(carpet_reference_, carpet.ratio());
     if (share >= 0) {
       const color::Label label = color::label_of(FieldColor::Green);
       share_sum_[label] += share;
       ++share_count_[label];
-      collect(colors_[label], frame, labels, carpet.box, label);
+      collect_carpet(colors_[label], frame, labels, carpet);
     }
   }
   for (std::size_t label = 0; label < color::kFieldColorCount; ++label) {

@@ -33,7 +33,7 @@ struct MinorChangeOptions {
   // Per color, the pixels of the last N sightings: each frame adds at most max_samples / N of its region's
   // pixels (evenly spaced), into a ring, so the new observation is the light of the last N frames only.
   std::size_t max_samples = 3000;
-  bool track_carpet = true;        // green from the carpet's largest region (eq. 4 over its box)
+  bool track_carpet = true;        // green from the carpet's largest region (eq. 4 over its rows)
 
   std::string validation_error() const;  // empty when valid
 };
@@ -82,8 +82,13 @@ class MinorChangeDetector {
   // Returns ratio / reference, or a negative value while the reference is still being measured.
   double ratio_share(std::size_t key, double ratio);
   double reference_share(BandReference& reference, double ratio) const;
+  // Adds evenly spaced pixels of the spans that are labelled `label` or unknown to the window's samples.
   void collect(ColorWindow& window, const color::YccImage& frame, const color::LabelImage& labels,
-               const cv::Rect& box, color::Label label) const;
+               std::span<const vision::RowSpan> spans, color::Label label) const;
+  void collect_box(ColorWindow& window, const color::YccImage& frame, const color::LabelImage& labels,
+                   const cv::Rect& box, color::Label label);
+  void collect_carpet(ColorWindow& window, const color::YccImage& frame, const color::LabelImage& labels,
+                      const vision::CarpetObservation& carpet);
   void push(ColorWindow& window, bool below);
 
   MinorChangeOptions options_;
@@ -93,6 +98,8 @@ class MinorChangeDetector {
   std::array<double, color::kFieldColorCount> share_sum_{};
   std::array<int, color::kFieldColorCount> share_count_{};
   std::vector<FieldColor> changed_;
+  static constexpr std::size_t kMaxSpans = 1024;  // rows of one region; reserved so a frame allocates nothing
+  std::vector<vision::RowSpan> spans_;
 };
 
 // The band box shrunk by `margin` of its size on each side (at least one pixel remains), within the image.

@@ -126,6 +126,7 @@ FrameObjects ObjectRecognizer::make_output() const {
   FrameObjects out;
   out.detections.reserve(structure_.objects.size());
   out.line_points.reserve(options_.max_line_points);
+  out.carpet.rows.reserve(static_cast<std::size_t>(intrinsics_.height));
   return out;
 }
 
@@ -138,7 +139,7 @@ void ObjectRecognizer::recognize(const RegionExtractor& regions, const color::La
   find_beacons(regions.regions(), labels, out);
   find_goals(regions.regions(), labels, out);
   find_ball(regions.regions(), labels, out);
-  find_carpet(regions.regions(), labels, out);
+  find_carpet(regions, labels, out);
   find_line_points(labels, out);
 }
 
@@ -394,16 +395,39 @@ void ObjectRecognizer::find_ball(std::span<const Region> regions, const color::L
   if (best_pixels > 0) out.detections.push_back(best);
 }
 
-void ObjectRecognizer::find_carpet(std::span<const Region> regions, const color::LabelImage& labels,
+void ObjectRecognizer::find_carpet(const RegionExtractor& regions, const color::LabelImage& labels,
                                    FrameObjects& out) const {
-  out.carpet = {};
+  CarpetObservation& carpet = out.carpet;
+  carpet.pixels = carpet.green_pixels = carpet.unlabelled_pixels = 0;
+  carpet.box = {};
+  carpet.rows.clear();
+  const auto green = label_of(FieldColor::Green);
   const Region* largest = nullptr;
-  for (const Region& region : regions) {
-    if (region.label != label_of(FieldColor::Green)) continue;
-    out.carpet.pixels += region.pixel_count;
+  for (const Region& region : regions.regions()) {
+    if (region.label != green) continue;
+    carpet.pixels += region.pixel_count;
     if (!largest || region.pixel_count > largest->pixel_count) largest = &region;
   }
-  if (largest) out.carpet.largest = coverage_of(labels, *largest, FieldColor::Green);
+  if (!largest) return;
+  carpet.box = largest->box();
+  // Its runs come top row first: each row's span grows over the runs of that row.
+  const std::span<const LabelRun> runs = regions.runs();
+  for (std::int32_t index = largest->first_run; index >= 0; index = runs[static_cast<std::size_t>(index)].next_in_region) {
+    const LabelRun& run = runs[static_cast<std::size_t>(index)];
+    if (carpet.rows.empty() || carpet.rows.back().row != run.row) {
+      carpet.rows.push_back({run.row, run.begin, run.end});
+    } else {
+      carpet.rows.back().begin = std::min(carpet.rows.back().begin, static_cast<int>(run.begin));
+      carpet.rows.back().end = std::max(carpet.rows.back().end, static_cast<int>(run.end));
+    }
+  }
+  for (const RowSpan& span : carpet.rows) {
+    const std::uint8_t* row = labels.ptr<std::uint8_t>(span.row);
+    for (int x = span.begin; x < span.end; ++x) {
+      carpet.green_pixels += row[x] == green;
+      carpet.unlabelled_pixels += row[x] == color::kUnknownLabel;
+    }
+  }
 }
 
 void ObjectRecognizer::find_line_points(const color::LabelImage& labels, FrameObjects& out) const {
