@@ -1,6 +1,7 @@
 #include "core/vision/objects.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numbers>
 
@@ -410,23 +411,24 @@ void ObjectRecognizer::find_carpet(const RegionExtractor& regions, const color::
   }
   if (!largest) return;
   carpet.box = largest->box();
-  // Its runs come top row first: each row's span grows over the runs of that row.
+  carpet.green_pixels = largest->pixel_count;
+  // Its runs come top row first, left to right within a row: each row's span grows over them, and only the gaps
+  // between two runs of one row hold pixels that are not the region's.
   const std::span<const LabelRun> runs = regions.runs();
   for (std::int32_t index = largest->first_run; index >= 0; index = runs[static_cast<std::size_t>(index)].next_in_region) {
     const LabelRun& run = runs[static_cast<std::size_t>(index)];
     if (carpet.rows.empty() || carpet.rows.back().row != run.row) {
       carpet.rows.push_back({run.row, run.begin, run.end});
-    } else {
-      carpet.rows.back().begin = std::min(carpet.rows.back().begin, static_cast<int>(run.begin));
-      carpet.rows.back().end = std::max(carpet.rows.back().end, static_cast<int>(run.end));
+      continue;
     }
-  }
-  for (const RowSpan& span : carpet.rows) {
-    const std::uint8_t* row = labels.ptr<std::uint8_t>(span.row);
-    for (int x = span.begin; x < span.end; ++x) {
+    RowSpan& span = carpet.rows.back();
+    assert(run.begin >= span.end);
+    const std::uint8_t* row = labels.ptr<std::uint8_t>(run.row);
+    for (int x = span.end; x < run.begin; ++x) {
       carpet.green_pixels += row[x] == green;
       carpet.unlabelled_pixels += row[x] == color::kUnknownLabel;
     }
+    span.end = run.end;
   }
 }
 

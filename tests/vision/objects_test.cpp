@@ -299,6 +299,43 @@ TEST(ObjectRecognizer, AGoalStandsOnItsLineNotOnAFloorTheMapCallsWhite) {
   EXPECT_TRUE(recognize(field, scene(600), level).empty());
 }
 
+// Eq. 4 for the carpet counts, in each row of its largest green region (from its leftmost to its rightmost
+// green pixel), green against unlabelled pixels: a line across it is neither, the wall above it is outside.
+TEST(ObjectRecognizer, TheCarpetsShareIsGreenAmongGreenAndUnlabelledInItsRows) {
+  color::LabelImage labels(kErs7.height, kErs7.width, color::kUnknownLabel);  // the wall
+  const auto green = color::label_of(FieldColor::Green), white = color::label_of(FieldColor::White);
+  for (int v = 60; v < kErs7.height; ++v)  // the carpet widens towards the bottom, as in perspective
+    labels.row(v).colRange(std::max(0, 100 - (v - 60)), std::min(kErs7.width, 110 + (v - 60))).setTo(green);
+  labels.rowRange(100, 104).setTo(white);                 // a line across the whole image
+  labels(cv::Rect(100, 120, 10, 5)).setTo(color::kUnknownLabel);  // a patch the map lost
+  const world::FieldStructure field = test::legged_league_field();
+  ObjectRecognizer recognizer(field, kErs7);
+  RegionExtractor extractor(kErs7.width, kErs7.height);
+  FrameObjects objects = recognizer.make_output();
+  extractor.extract(labels);
+  recognizer.recognize(extractor, labels, {0, -0.5}, objects);
+  // Brute force over the rows of the largest green region (below the line: the line splits the carpet, and
+  // the lower part is the larger).
+  int green_pixels = 0, unlabelled = 0, rows = 0;
+  for (int v = 104; v < kErs7.height; ++v) {
+    int first = -1, last = -1;
+    for (int u = 0; u < kErs7.width; ++u)
+      if (labels(v, u) == green) { if (first < 0) first = u; last = u; }
+    if (first < 0) continue;
+    ++rows;
+    for (int u = first; u <= last; ++u) {
+      green_pixels += labels(v, u) == green;
+      unlabelled += labels(v, u) == color::kUnknownLabel;
+    }
+  }
+  const CarpetObservation& carpet = objects.carpet;
+  EXPECT_EQ(static_cast<int>(carpet.rows.size()), rows);
+  EXPECT_EQ(carpet.green_pixels, green_pixels);
+  EXPECT_EQ(carpet.unlabelled_pixels, unlabelled);
+  EXPECT_EQ(unlabelled, 50);  // the lost patch, and nothing of the wall
+  EXPECT_NEAR(carpet.ratio(), static_cast<double>(green_pixels) / (green_pixels + 50), 1e-12);
+}
+
 TEST(ObjectRecognizer, LinePointsLieOnThePaintedLines) {
   const world::FieldStructure field = test::legged_league_field();
   ObjectRecognizer recognizer(field, kErs7);
