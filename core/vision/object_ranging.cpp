@@ -15,7 +15,9 @@ std::optional<EdgeRanging> range_from_edges(const world::CameraIntrinsics& intri
                                             const world::CameraPose& camera_in_robot, double u,
                                             std::span<const HeightEdge> edges) {
   if (edges.empty()) return std::nullopt;
-  auto elevation_tan = [&](const HeightEdge& edge) { return ray_elevation_tan(intrinsics, camera_in_robot, u, edge.v); };
+  auto elevation_tan = [&](const HeightEdge& edge) {
+    return ray_elevation_tan(intrinsics, camera_in_robot, u, edge.v);
+  };
   const double camera_height = camera_in_robot.position.z();
   EdgeRanging result;
   result.camera_xy = camera_in_robot.position.head<2>();

@@ -372,7 +372,8 @@ void ObjectRecognizer::find_ball(std::span<const Region> regions, const color::L
     if (!centre) continue;  // above the horizon: not a ball on the carpet
     const double distance = (*centre - camera_.position).norm();
     // The ball's own shadow lies right under it and no map labels it green: up to its height of it.
-    if (distance > max_distance_mm_ || !carpet_below(labels, region, region.height(), Contact::ShadowThenCarpet)) continue;
+    if (distance > max_distance_mm_ || !carpet_below(labels, region, region.height(), Contact::ShadowThenCarpet))
+      continue;
     const double expected_diameter = intrinsics_.fx() * 2 * ball.radius_mm / distance;
     const double size_fit = size_score(std::max(region.width(), region.height()), expected_diameter,
                                        options_.max_size_mismatch);
@@ -415,8 +416,9 @@ void ObjectRecognizer::find_carpet(const RegionExtractor& regions, const color::
   // Its runs come top row first, left to right within a row: each row's span grows over them, and only the gaps
   // between two runs of one row hold pixels that are not the region's.
   const std::span<const LabelRun> runs = regions.runs();
-  for (std::int32_t index = largest->first_run; index >= 0; index = runs[static_cast<std::size_t>(index)].next_in_region) {
+  for (std::int32_t index = largest->first_run; index >= 0;) {
     const LabelRun& run = runs[static_cast<std::size_t>(index)];
+    index = run.next_in_region;
     if (carpet.rows.empty() || carpet.rows.back().row != run.row) {
       carpet.rows.push_back({run.row, run.begin, run.end});
       continue;

@@ -257,8 +257,10 @@ TEST(ObjectRecognizer, AGoalCutAtTheTopIsFoundAndATallerBlockIsNot) {
   const world::HeadAngles level{0, 0};
   const world::CameraPose camera = world::camera_pose({}, level);
   const double range = 1500;
-  const Eigen::Vector2d contact = *world::project(kErs7, camera, camera.position + Eigen::Vector3d(range, 0, -camera.position.z()));
-  const Eigen::Vector2d goal_top = *world::project(kErs7, camera, camera.position + Eigen::Vector3d(range, 0, 300 - camera.position.z()));
+  auto ahead = [&](double height) {  // the point `range` ahead of the camera at `height` above the carpet
+    return *world::project(kErs7, camera, camera.position + Eigen::Vector3d(range, 0, height - camera.position.z()));
+  };
+  const Eigen::Vector2d contact = ahead(0), goal_top = ahead(300);
   ASSERT_GT(goal_top.y(), 20) << "a goal's top at this range lies well inside the image";
   color::LabelImage labels(kErs7.height, kErs7.width, color::kUnknownLabel);
   const int contact_row = static_cast<int>(std::lround(contact.y()));
