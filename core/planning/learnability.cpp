@@ -16,6 +16,7 @@ std::string ViewOptions::validation_error() const {
   if (!(min_inside_share > 0 && min_inside_share <= 1)) return "min_inside_share must lie in (0, 1]";
   if (!(min_area_px >= 0)) return "min_area_px must not be negative";
   if (!(erosion_px >= 0 && min_eroded_area_px >= 0)) return "erosion_px and min_eroded_area_px must not be negative";
+  if (!(max_hidden_share >= 0 && max_hidden_share < 1)) return "max_hidden_share must lie in [0, 1)";
   if (!(anchor_search_px >= 0 && look_position_error_mm >= 0))
     return "anchor_search_px and look_position_error_mm must not be negative";
   return {};
@@ -82,18 +83,30 @@ bool sight_line_blocked(const world::FieldStructure& field, int object, const wo
   return false;
 }
 
-// Whether another object stands on a sight line to the object's centre or to either side of it (at half its
-// footprint radius): the learner rejects a band hidden by more than a third.
-bool occluded_by_another(const world::FieldStructure& field, int object, const world::ColorBand& band,
-                         const Eigen::Vector2d& camera_xy) {
+// Half the width the object shows across the line of sight `across` (a unit vector).
+double silhouette_half_width(const FieldObject& object, const Eigen::Vector2d& across) {
+  if (object.kind != ObjectKind::Goal && object.kind != ObjectKind::Robot) return object.radius_mm;
+  const Eigen::Vector2d facing(std::cos(object.facing_rad), std::sin(object.facing_rad));
+  const Eigen::Vector2d side(-facing.y(), facing.x());
+  return 0.5 * object.depth_mm * std::abs(facing.dot(across)) + 0.5 * object.width_mm * std::abs(side.dot(across));
+}
+
+// The share of sight lines across the object's silhouette that another object blocks, as the share of the
+// band the learner would find hidden (it rejects more than learning::ExtractionOptions::max_occluded_share).
+double hidden_share(const world::FieldStructure& field, int object, const world::ColorBand& band,
+                    const Eigen::Vector2d& camera_xy) {
+  constexpr int kSightLines = 9;
   const FieldObject& target = field.objects[object];
   const Eigen::Vector2d towards = target.position - camera_xy;
-  if (towards.squaredNorm() < 1e-9) return false;
-  const Eigen::Vector2d across = Eigen::Vector2d(-towards.y(), towards.x()).normalized() * 0.5 * footprint_radius(target);
-  for (const Eigen::Vector2d& point : {target.position, Eigen::Vector2d(target.position + across),
-                                       Eigen::Vector2d(target.position - across)})
-    if (sight_line_blocked(field, object, band, camera_xy, point)) return true;
-  return false;
+  if (towards.squaredNorm() < 1e-9) return 0;
+  const Eigen::Vector2d across = Eigen::Vector2d(-towards.y(), towards.x()).normalized();
+  const double half_width = silhouette_half_width(target, across);
+  int blocked = 0;
+  for (int i = 0; i < kSightLines; ++i) {
+    const double offset = half_width * (2.0 * (i + 0.5) / kSightLines - 1.0);
+    blocked += sight_line_blocked(field, object, band, camera_xy, target.position + offset * across);
+  }
+  return static_cast<double>(blocked) / kSightLines;
 }
 
 // Whether another band of the object, of another color, touches this one: learning it needs that band as anchor.
@@ -160,7 +173,7 @@ BandView view_band(const world::FieldStructure& field, int object, int band, con
   view.eroded_area_px = std::max(0.0, inside_width - 2 * options.erosion_px) *
                         std::max(0.0, inside_height - 2 * options.erosion_px);
   view.inside_share = box_area > 0 ? view.area_px / box_area : 0;
-  view.occluded = occluded_by_another(field, object, colored, camera_xy);
+  view.occluded = hidden_share(field, object, colored, camera_xy) > options.max_hidden_share;
   if (has_touching_band(target, band) && view.range_mm > 0)
     view.anchor_reachable = options.intrinsics.fx() * options.look_position_error_mm / view.range_mm <=
                             options.anchor_search_px + (u_max - u_min);

@@ -36,6 +36,11 @@ struct ViewOptions {
   // must still hold this many pixels (learning::ExtractionOptions: a 2 px margin, 30 pixels a frame; twice
   // that, because the robot stands anywhere in the cell: at 40, pink bands kept 25-28 pixels where it stood).
   double erosion_px = 2, min_eroded_area_px = 60;
+  // Of the sight lines across the object's silhouette, the share other objects may block: the learner rejects a
+  // part hidden by more than learning::ExtractionOptions::max_occluded_share (35%). Three lines to the centre
+  // and half way to either side had let the FM keep poses from which a goalkeeper in front of its goal hid
+  // 39-43% of it (challenge-6).
+  double max_hidden_share = 0.35;
   // A band touching another band of its object is learned anchored by that band: the neighbour's blob must be
   // found within the anchor search (learning::ExtractionOptions::anchor_search_px) of where the believed pose
   // puts it, i.e. its shift must not exceed the search plus the band's width. A position error e across the line
@@ -59,7 +64,7 @@ struct BandView {
   double eroded_area_px = 0;   // of that box eroded by the options' erosion_px
   double inside_share = 0;     // of the projected box inside the image
   Eigen::Vector2d box_min_px = Eigen::Vector2d::Zero(), box_max_px = Eigen::Vector2d::Zero();  // projected box
-  bool occluded = false;       // another object stands between the camera and it
+  bool occluded = false;       // other objects hide more than max_hidden_share of it
   bool anchor_reachable = true;  // no touching band, or the pose error keeps it within the anchor search
   bool usable = false;         // all of the options' conditions hold
 };

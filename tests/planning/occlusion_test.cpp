@@ -1,0 +1,70 @@
+// The FM's occlusion check against the learner's own measure of it: the share of the band's silhouette that
+// other objects hide, ray-cast by core/learning's structure view (learning::sample_extraction rejects more
+// than 35%). The case: challenge-6's goalkeeper lying sideways 150 mm in front of the yellow goal.
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "core/learning/structure_view.hpp"
+#include "core/planning/learnability.hpp"
+#include "tests/planning/default_field.hpp"
+
+namespace autocolor::planning {
+namespace {
+
+world::FieldStructure field_with_goalkeeper() {
+  world::FieldStructure field = test::default_field();
+  field.objects.push_back({.id = "robot-goalie", .kind = world::ObjectKind::Robot, .position = {2550, 0},
+                           .bands = {{FieldColor::DarkBlue, 0, 280}}, .width_mm = 180, .depth_mm = 300,
+                           .height_mm = 280, .facing_rad = world::deg_to_rad(90)});
+  return field;
+}
+
+// The share of the band's own silhouette that is not visible in the full scene.
+double learner_hidden_share(const world::FieldStructure& field, int object, int band, const world::CameraPose& camera,
+                            const world::CameraIntrinsics& intrinsics) {
+  const learning::Surface part = learning::Surface::part(object, band);
+  const int alone = cv::countNonZero(learning::render_object(field, object, intrinsics, camera).mask_of(part));
+  const int seen = cv::countNonZero(learning::render_structure(field, intrinsics, camera).mask_of(part));
+  return alone > 0 ? 1.0 - static_cast<double>(seen) / alone : 0.0;
+}
+
+TEST(Occlusion, TheFmCallsAGoalHiddenWhereTheLearnerFindsMoreThanItsLimitHidden) {
+  const world::FieldStructure field = field_with_goalkeeper();
+  const int goal = static_cast<int>(field.find("goal-yellow") - field.objects.data());
+  const ViewOptions options;
+  int compared = 0, hidden_views = 0, optimistic = 0, conservative = 0;
+  // Poses 1.2 m from the goal's centre on an arc across the field side, facing it.
+  for (double off_axis_deg = -80; off_axis_deg <= 80; off_axis_deg += 5) {
+    const double angle = world::deg_to_rad(180 + off_axis_deg);
+    const Eigen::Vector2d at = field.objects[goal].position + 1200 * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    const world::Pose2D body{at.x(), at.y(), angle - std::numbers::pi};
+    const BandView view = view_band(field, goal, 0, body, 0.0, options);
+    const world::CameraPose camera = world::camera_pose(body, view.head, {}, options.head_geometry);
+    const double hidden = learner_hidden_share(field, goal, 0, camera, options.intrinsics);
+    // Near the limit either answer is fair: the FM's sight lines are nine samples of the silhouette's width.
+    if (std::abs(hidden - options.max_hidden_share) < 0.1) continue;
+    ++compared;
+    const bool too_hidden = hidden > options.max_hidden_share;
+    hidden_views += too_hidden;
+    optimistic += too_hidden && !view.occluded;
+    conservative += !too_hidden && view.occluded;
+    if (too_hidden != view.occluded)
+      std::printf("%+.0f deg off the axis: learner %.2f hidden, FM occluded %d\n", off_axis_deg, hidden, view.occluded);
+  }
+  std::printf("compared %d views, %d hidden beyond the limit; the FM optimistic in %d, conservative in %d\n",
+              compared, hidden_views, optimistic, conservative);
+  EXPECT_GE(compared, 20);
+  EXPECT_GE(hidden_views, 5);
+  // A plan through a pose the learner then rejects fails: never.
+  EXPECT_EQ(optimistic, 0);
+  // Measured: 2 of 25 (50° off the axis, 22% hidden). Three sight lines (to the centre and half way to either
+  // side) called 14 of 25 occluded that the learner finds at most 22% hidden, every pose 50-80° off the axis.
+  EXPECT_LE(conservative, 2);
+}
+
+}  // namespace
+}  // namespace autocolor::planning
