@@ -37,9 +37,9 @@ struct ViewOptions {
   // that, because the robot stands anywhere in the cell: at 40, pink bands kept 25-28 pixels where it stood).
   double erosion_px = 2, min_eroded_area_px = 60;
   // Of the sight lines across the object's silhouette, the share other objects may block: the learner rejects a
-  // part hidden by more than learning::ExtractionOptions::max_occluded_share (35%). Three lines to the centre
-  // and half way to either side had let the FM keep poses from which a goalkeeper in front of its goal hid
-  // 39-43% of it (challenge-6).
+  // part hidden by more than learning::ExtractionOptions::max_occluded_share (35%). Three lines, to the centre
+  // and half way to either side, called every pose 50-80° off the axis of a goal with a goalkeeper in front of
+  // it occluded (at most 22% hidden) and left the plans poses where the learner found 39-43% (challenge-6).
   double max_hidden_share = 0.35;
   // A band touching another band of its object is learned anchored by that band: the neighbour's blob must be
   // found within the anchor search (learning::ExtractionOptions::anchor_search_px) of where the believed pose
