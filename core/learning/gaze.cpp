@@ -24,7 +24,7 @@ bool has_known_neighbour(const world::FieldObject& object, int band, const Learn
 std::optional<Gaze> choose_gaze(const world::FieldStructure& field, const world::CameraIntrinsics& intrinsics,
                                 const world::HeadGeometry& geometry, const world::Pose2D& body,
                                 const PoseUncertainty& uncertainty, FieldColor color, const LearnedColors& known,
-                                const GazeOptions& options) {
+                                const ExtractionOptions& extraction, const GazeOptions& options) {
   std::optional<Gaze> best;
   double best_score = 0;
   for (std::size_t i = 0; i < field.objects.size(); ++i) {
@@ -42,18 +42,20 @@ std::optional<Gaze> choose_gaze(const world::FieldStructure& field, const world:
       Gaze gaze{{std::clamp(pan, -options.max_pan_rad, options.max_pan_rad),
                  std::clamp(tilt, options.min_tilt_rad, options.max_tilt_rad)},
                 static_cast<int>(i), static_cast<int>(b), 0};
-      const StructureView view =
-          render_structure(field, intrinsics, world::camera_pose(body, gaze.head, {}, geometry));
-      cv::Mat1b mask = view.mask_of(Surface::part(gaze.object, gaze.band));
+      const world::CameraPose camera = world::camera_pose(body, gaze.head, {}, geometry);
+      const Surface part = Surface::part(gaze.object, gaze.band);
+      cv::Mat1b mask = render_structure(field, intrinsics, camera).mask_of(part);
       gaze.visible_pixels = cv::countNonZero(mask);
       if (gaze.visible_pixels == 0) continue;
+      const int silhouette = cv::countNonZero(render_object(field, gaze.object, intrinsics, camera).mask_of(part));
+      gaze.occluded_share = 1.0 - gaze.visible_pixels / std::max(1, silhouette);
       // The image shift one sigma of position error causes at the object's range (small-angle); the heading
       // error the extraction registers away by the known colors around the band.
       const double range = std::max(300.0, to_object.norm());
       const int margin = has_known_neighbour(object, gaze.band, known)
                              ? options.anchored_margin_px
                              : 1 + static_cast<int>(std::ceil(intrinsics.fx() * uncertainty.position_mm / range));
-      if (margin < intrinsics.width) {
+      if (margin < intrinsics.width && gaze.occluded_share <= extraction.max_occluded_share) {
         cv::erode(mask, mask, cv::getStructuringElement(cv::MORPH_RECT, {2 * margin + 1, 3}));
         gaze.expected_samples = cv::countNonZero(mask);
       }

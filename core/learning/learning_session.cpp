@@ -227,7 +227,8 @@ class Session {
       // predicted): look around once more, so the tracker corrects it, and look again.
       if (look > 0) look_around();
       const std::optional<Gaze> gaze = choose_gaze(field_, intrinsics_, options_.head_geometry, tracker_.pose(),
-                                                   tracker_.uncertainty(), step.color, result_.colors, options_.gaze);
+                                                   tracker_.uncertainty(), step.color, result_.colors,
+                                                   options_.extraction, options_.gaze);
       if (!gaze) {
         outcome.rejection = Rejection::NotInView;
         outcome.message = std::string("no ") + std::string(color::name_of(step.color)) + " band can be brought into view";

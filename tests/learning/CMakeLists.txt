@@ -1,6 +1,6 @@
 autocolor_test(learning_test
   SOURCES structure_view_test.cpp sample_extraction_test.cpp learned_colors_test.cpp sample_spread_test.cpp
-    chroma_blob_test.cpp
+    chroma_blob_test.cpp gaze_test.cpp
   DEPS autocolor::learning)
 
 # Against the simulated ERS-7 on the shipped default scenario.

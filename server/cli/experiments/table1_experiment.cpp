@@ -106,8 +106,13 @@ Execution execute(const scenario::Scenario& scenario, std::size_t start, const p
   const auto record_pose_error = [&](const learning::StepOutcome& step) {
     const world::Pose2D error = world::between(simulated.true_pose(), step.believed_pose);
     std::ostringstream text;
+    const auto pose_text = [](const world::Pose2D& pose) {
+      return "(" + std::to_string(std::lround(pose.x)) + ", " + std::to_string(std::lround(pose.y)) + ", " +
+             std::to_string(std::lround(world::rad_to_deg(pose.theta))) + " deg)";
+    };
     text << std::lround(std::hypot(error.x, error.y)) << " mm, " << std::lround(std::abs(world::rad_to_deg(error.theta)))
-         << " deg";
+         << " deg; stood at " << pose_text(simulated.true_pose());
+    if (step.target) text << ", planned " << pose_text(*step.target);
     pose_errors.push_back(text.str());
   };
   Execution execution;
