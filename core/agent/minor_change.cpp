@@ -113,7 +113,7 @@ std::span<const FieldColor> MinorChangeDetector::observe(const color::YccImage& 
     const auto bands = detection.coverage();
     for (std::size_t b = 0; b < bands.size(); ++b) {
       const vision::ColorCoverage& band = bands[b];
-      if (band.box_pixels <= 0) continue;
+      if (band.counted_pixels <= 0) continue;
       const double share = ratio_share(static_cast<std::size_t>(detection.object_index) * 2 + b, band.ratio());
       if (share < 0) continue;  // still measuring this band's reference
       const color::Label label = color::label_of(band.color);
@@ -123,7 +123,7 @@ std::span<const FieldColor> MinorChangeDetector::observe(const color::YccImage& 
     }
   }
   const vision::CarpetObservation& carpet = objects.carpet;
-  if (options_.track_carpet && carpet.green_pixels > 0) {
+  if (options_.track_carpet && carpet.counted.labelled > 0) {
     const double share = reference_share(carpet_reference_, carpet.ratio());
     if (share >= 0) {
       const color::Label label = color::label_of(FieldColor::Green);

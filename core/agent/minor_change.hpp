@@ -1,9 +1,10 @@
 #pragma once
 // minorChange() of Algorithm 1 line 7 (paper eq. 4): per detected object and color band the share of its
-// bounding box that has the band's color, compared with the share measured when the map was adopted; a color
-// whose share is below its threshold in more than 60% of N consecutive frames that saw it has changed. The
-// pixels the structure says have that color (the band box shrunk by a margin, labelled that color or unknown)
-// are collected meanwhile: they are minorUpdate()'s new observation.
+// color (vision::ColorCoverage: over a band's box, over a goal's or the carpet's rows), compared with the
+// share measured when the map was adopted; a color whose share is below its threshold in more than 60% of N
+// consecutive frames that saw it has changed. The pixels the structure says have that color (the band box
+// shrunk by a margin, labelled that color or unknown) are collected meanwhile: they are minorUpdate()'s new
+// observation.
 
 #include <array>
 #include <cstddef>

@@ -1,3 +1,3 @@
 autocolor_library(vision
-  SOURCES regions.cpp object_ranging.cpp objects.cpp pipeline.cpp
+  SOURCES regions.cpp row_coverage.cpp object_ranging.cpp objects.cpp pipeline.cpp
   PUBLIC autocolor::world autocolor::color autocolor::opencv)

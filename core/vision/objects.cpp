@@ -23,9 +23,15 @@ int count_label(const color::LabelImage& labels, const cv::Rect& box, color::Lab
   return count;
 }
 
-ColorCoverage coverage_of(const color::LabelImage& labels, const Region& region, FieldColor color) {
+ColorCoverage box_coverage(const color::LabelImage& labels, const Region& region, FieldColor color) {
   const cv::Rect box = region.box();
   return {color, box, count_label(labels, box, label_of(color)), box.area()};
+}
+
+ColorCoverage row_coverage(const RegionExtractor& regions, const color::LabelImage& labels, const Region& region,
+                           FieldColor color) {
+  const RowCount rows = count_region_rows(regions.runs(), region, labels);
+  return {color, region.box(), rows.labelled, rows.labelled + rows.unlabelled};
 }
 
 // Where the top and bottom edges of `label` cross the columns around `u` within `box` (continuous rows: the
@@ -138,7 +144,7 @@ void ObjectRecognizer::recognize(const RegionExtractor& regions, const color::La
   camera_ = world::camera_pose({}, head, {}, head_geometry_);
   collect_candidates(regions.regions());
   find_beacons(regions.regions(), labels, out);
-  find_goals(regions.regions(), labels, out);
+  find_goals(regions, labels, out);
   find_ball(regions.regions(), labels, out);
   find_carpet(regions, labels, out);
   find_line_points(labels, out);
@@ -260,8 +266,8 @@ void ObjectRecognizer::find_beacons(std::span<const Region> regions, const color
         detection.object_index = object_index;
         detection.kind = world::ObjectKind::Beacon;
         detection.box = upper.box() | lower.box();
-        detection.bands[0] = coverage_of(labels, lower, bottom_color);
-        detection.bands[1] = coverage_of(labels, upper, top_color);
+        detection.bands[0] = box_coverage(labels, lower, bottom_color);
+        detection.bands[1] = box_coverage(labels, upper, top_color);
         detection.band_count = 2;
         detection.clipped = clipped;
         detection.cut_at_side = touches_side(p) || touches_side(o);
@@ -289,8 +295,9 @@ void ObjectRecognizer::find_beacons(std::span<const Region> regions, const color
   }
 }
 
-void ObjectRecognizer::find_goals(std::span<const Region> regions, const color::LabelImage& labels,
+void ObjectRecognizer::find_goals(const RegionExtractor& extracted, const color::LabelImage& labels,
                                   FrameObjects& out) {
+  const std::span<const Region> regions = extracted.regions();
   for (FieldColor color : {FieldColor::Yellow, FieldColor::Blue}) {
     const int object_index = goal_[label_of(color)];
     if (object_index < 0) continue;
@@ -334,7 +341,7 @@ void ObjectRecognizer::find_goals(std::span<const Region> regions, const color::
       best.object_index = object_index;
       best.kind = world::ObjectKind::Goal;
       best.box = region.box();
-      best.bands[0] = coverage_of(labels, region, color);
+      best.bands[0] = row_coverage(extracted, labels, region, color);
       best.band_count = 1;
       best.clipped = clipped;
       best.cut_at_side = touches_side(region);
@@ -382,7 +389,7 @@ void ObjectRecognizer::find_ball(std::span<const Region> regions, const color::L
     best.object_index = ball_;
     best.kind = world::ObjectKind::Ball;
     best.box = region.box();
-    best.bands[0] = coverage_of(labels, region, FieldColor::Orange);
+    best.bands[0] = box_coverage(labels, region, FieldColor::Orange);
     best.band_count = 1;
     best.clipped = clipped;
     best.cut_at_side = touches_side(region);
@@ -400,7 +407,8 @@ void ObjectRecognizer::find_ball(std::span<const Region> regions, const color::L
 void ObjectRecognizer::find_carpet(const RegionExtractor& regions, const color::LabelImage& labels,
                                    FrameObjects& out) const {
   CarpetObservation& carpet = out.carpet;
-  carpet.pixels = carpet.green_pixels = carpet.unlabelled_pixels = 0;
+  carpet.pixels = 0;
+  carpet.counted = {};
   carpet.box = {};
   carpet.rows.clear();
   const auto green = label_of(FieldColor::Green);
@@ -412,26 +420,7 @@ void ObjectRecognizer::find_carpet(const RegionExtractor& regions, const color::
   }
   if (!largest) return;
   carpet.box = largest->box();
-  carpet.green_pixels = largest->pixel_count;
-  // Its runs come top row first, left to right within a row: each row's span grows over them, and only the gaps
-  // between two runs of one row hold pixels that are not the region's.
-  const std::span<const LabelRun> runs = regions.runs();
-  for (std::int32_t index = largest->first_run; index >= 0;) {
-    const LabelRun& run = runs[static_cast<std::size_t>(index)];
-    index = run.next_in_region;
-    if (carpet.rows.empty() || carpet.rows.back().row != run.row) {
-      carpet.rows.push_back({run.row, run.begin, run.end});
-      continue;
-    }
-    RowSpan& span = carpet.rows.back();
-    assert(run.begin >= span.end);
-    const std::uint8_t* row = labels.ptr<std::uint8_t>(run.row);
-    for (int x = span.end; x < run.begin; ++x) {
-      carpet.green_pixels += row[x] == green;
-      carpet.unlabelled_pixels += row[x] == color::kUnknownLabel;
-    }
-    span.end = run.end;
-  }
+  carpet.counted = count_region_rows(regions.runs(), *largest, labels, &carpet.rows);
 }
 
 void ObjectRecognizer::find_line_points(const color::LabelImage& labels, FrameObjects& out) const {

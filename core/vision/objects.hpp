@@ -14,20 +14,25 @@
 #include "core/color/label.hpp"
 #include "core/color/ycbcr.hpp"
 #include "core/vision/regions.hpp"
+#include "core/vision/row_coverage.hpp"
 #include "core/world/camera.hpp"
 #include "core/world/field.hpp"
 #include "core/world/pose.hpp"
 
 namespace autocolor::vision {
 
-// Paper eq. 4 for one color of a detection: numPixels_l / totalPixels within the bounding rectangle.
+// Paper eq. 4 for one color of a detection: numPixels_l / totalPixels. For a beacon's band and the ball, the
+// pixels within the bounding rectangle: a cylinder or a sphere fills its box alike from every side. For a goal,
+// over its region's rows (row_coverage.hpp), its color among the pixels there of its color or of none: a box
+// seen from anywhere fills its rectangle as the view has it (0.89 ± 0.10 over 63 views under the map's light,
+// over the rows 0.97 ± 0.04; under a light 300 K off, 0.56 and 0.65).
 struct ColorCoverage {
   color::FieldColor color = color::FieldColor::Green;
   cv::Rect box;
-  int color_pixels = 0;  // pixels labelled `color` inside `box`
-  int box_pixels = 0;    // box area
+  int color_pixels = 0;    // pixels labelled `color` among the counted ones
+  int counted_pixels = 0;  // the box's area, or a goal's rows' pixels of its color or of none
 
-  double ratio() const { return box_pixels > 0 ? static_cast<double>(color_pixels) / box_pixels : 0.0; }
+  double ratio() const { return counted_pixels > 0 ? static_cast<double>(color_pixels) / counted_pixels : 0.0; }
 };
 
 struct Detection {
@@ -47,26 +52,17 @@ struct Detection {
   std::span<const ColorCoverage> coverage() const { return {bands.data(), static_cast<std::size_t>(band_count)}; }
 };
 
-// Columns [begin, end) of one image row.
-struct RowSpan {
-  int row = 0, begin = 0, end = 0;
-};
-
-// The green carpet: all its pixels, and eq. 4 over the rows of its largest region (each from its leftmost to its
-// rightmost green pixel): the share of green among the pixels there that are green or unlabelled. Lines and
-// objects (other known colors) are no carpet lost, and the rows, unlike a box, hold no wall or floor beyond the
-// carpet's edge: over the box the share swung with the view (0.91 ± 0.12 over 292 views under one light; over
-// the rows 0.999 ± 0.004, falling to 0.987 at 2800 K and 0.935 at 5000 K with a map learned at 3500 K).
+// The green carpet: all its pixels, and eq. 4 over the rows of its largest region (row_coverage.hpp). Over the
+// box the share swung with the view, which takes in the wall beyond the carpet's edge (0.91 ± 0.12 over 292
+// views under one light; over the rows 0.999 ± 0.004, falling to 0.987 at 2800 K and 0.935 at 5000 K with a
+// map learned at 3500 K).
 struct CarpetObservation {
   int pixels = 0;
-  cv::Rect box;                                  // of the largest region
-  int green_pixels = 0, unlabelled_pixels = 0;   // in its rows
-  std::vector<RowSpan> rows;                     // top row first
+  cv::Rect box;               // of the largest region
+  RowCount counted;           // green and unlabelled in its rows
+  std::vector<RowSpan> rows;  // top row first
 
-  double ratio() const {
-    const int total = green_pixels + unlabelled_pixels;
-    return total > 0 ? static_cast<double>(green_pixels) / total : 0.0;
-  }
+  double ratio() const { return counted.ratio(); }
 };
 
 // A pixel on a white line between green, and where it lies on the carpet in the robot frame.
@@ -121,7 +117,7 @@ class ObjectRecognizer {
   };
   void collect_candidates(std::span<const Region> regions);
   void find_beacons(std::span<const Region> regions, const color::LabelImage& labels, FrameObjects& out);
-  void find_goals(std::span<const Region> regions, const color::LabelImage& labels, FrameObjects& out);
+  void find_goals(const RegionExtractor& regions, const color::LabelImage& labels, FrameObjects& out);
   void find_ball(std::span<const Region> regions, const color::LabelImage& labels, FrameObjects& out);
   void find_carpet(const RegionExtractor& regions, const color::LabelImage& labels, FrameObjects& out) const;
   void find_line_points(const color::LabelImage& labels, FrameObjects& out) const;

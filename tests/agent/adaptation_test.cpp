@@ -58,7 +58,7 @@ vision::FrameObjects pink_detection(const color::LabelImage& labels) {
   detection.band_count = 1;
   detection.bands[0].color = FieldColor::Pink;
   detection.bands[0].box = kBand;
-  detection.bands[0].box_pixels = kBand.area();
+  detection.bands[0].counted_pixels = kBand.area();
   detection.bands[0].color_pixels = cv::countNonZero(labels(kBand) == color::label_of(FieldColor::Pink));
   objects.detections.push_back(detection);
   return objects;

@@ -188,10 +188,55 @@ TEST(ObjectRecognizer, EqFourRatioCountsTheExpectedColorInTheBox) {
   for (const Detection& d : recognize(view.field, degraded, view.head)) {
     if (d.kind != world::ObjectKind::Beacon) continue;
     EXPECT_EQ(d.bands[1].color_pixels, cv::countNonZero(degraded(d.bands[1].box) == color::label_of(FieldColor::Pink)));
-    EXPECT_EQ(d.bands[1].box_pixels, d.bands[1].box.area());
+    EXPECT_EQ(d.bands[1].counted_pixels, d.bands[1].box.area());
     EXPECT_LT(d.bands[1].ratio(), 0.6 * clean.ratio());
   }
   EXPECT_GT(kept, 0);
+}
+
+// A goal seen aslant shows two faces whose outline fills its box by the view's angle, not by the map: eq. 4
+// counts its color among the pixels of its color or of none in its region's rows (brute force below).
+TEST(ObjectRecognizer, AGoalsEqFourRatioIsTakenOverItsRowsNotItsBox) {
+  const world::FieldStructure field = test::legged_league_field();
+  const int yellow_goal = 4;
+  ASSERT_EQ(field.objects[yellow_goal].id, "goal-yellow");
+  const world::Pose2D pose{1300, 1100, std::atan2(-1100.0, 1550.0)};  // 55° off the goal's axis, 1.9 m away
+  const world::HeadAngles head{0, -0.2};
+  test::LabelScene scene = test::render_label_scene(field, kErs7, world::camera_pose(pose, head));
+  const auto yellow = color::label_of(FieldColor::Yellow);
+  const cv::Rect box = cv::boundingRect(scene.object_index == yellow_goal);
+  ASSERT_GT(box.area(), 400);
+  const auto goal_of = [&](const color::LabelImage& labels) {
+    for (const Detection& d : recognize(field, labels, head))
+      if (d.object_index == yellow_goal) return std::optional<ColorCoverage>(d.bands[0]);
+    return std::optional<ColorCoverage>();
+  };
+  const std::optional<ColorCoverage> clean = goal_of(scene.labels);
+  ASSERT_TRUE(clean);
+  EXPECT_EQ(clean->ratio(), 1.0);
+  const double box_share = static_cast<double>(cv::countNonZero(scene.labels(box) == yellow)) / box.area();
+  EXPECT_LT(box_share, 0.9) << "the faces aslant leave the box's corners to the carpet and the wall";
+
+  // A patch of the goal the map lost: it is counted, and nothing outside the goal's rows is.
+  color::LabelImage degraded = scene.labels.clone();
+  const cv::Rect lost(box.x + box.width / 3, box.y + box.height / 3, box.width / 4, box.height / 3);
+  degraded(lost).setTo(color::kUnknownLabel);
+  int yellow_pixels = 0, unlabelled = 0;
+  for (int v = box.y; v < box.br().y; ++v) {
+    int first = -1, last = -1;
+    for (int u = box.x; u < box.br().x; ++u)
+      if (degraded(v, u) == yellow) { if (first < 0) first = u; last = u; }
+    for (int u = first; first >= 0 && u <= last; ++u) {
+      yellow_pixels += degraded(v, u) == yellow;
+      unlabelled += degraded(v, u) == color::kUnknownLabel;
+    }
+  }
+  const std::optional<ColorCoverage> patched = goal_of(degraded);
+  ASSERT_TRUE(patched);
+  EXPECT_EQ(patched->color_pixels, yellow_pixels);
+  EXPECT_EQ(patched->counted_pixels, yellow_pixels + unlabelled);
+  EXPECT_EQ(unlabelled, lost.area());
+  EXPECT_LT(patched->ratio(), 1.0 - 0.5 * lost.area() / static_cast<double>(yellow_pixels + lost.area()));
 }
 
 TEST(ObjectRecognizer, ClutterOffTheFieldAndSpeckleOnItDoNotBecomeObjects) {
@@ -332,8 +377,8 @@ TEST(ObjectRecognizer, TheCarpetsShareIsGreenAmongGreenAndUnlabelledInItsRows) {
   }
   const CarpetObservation& carpet = objects.carpet;
   EXPECT_EQ(static_cast<int>(carpet.rows.size()), rows);
-  EXPECT_EQ(carpet.green_pixels, green_pixels);
-  EXPECT_EQ(carpet.unlabelled_pixels, unlabelled);
+  EXPECT_EQ(carpet.counted.labelled, green_pixels);
+  EXPECT_EQ(carpet.counted.unlabelled, unlabelled);
   EXPECT_EQ(unlabelled, 50);  // the lost patch, and nothing of the wall
   EXPECT_NEAR(carpet.ratio(), static_cast<double>(green_pixels) / (green_pixels + 50), 1e-12);
 }
