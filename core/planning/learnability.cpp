@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 namespace autocolor::planning {
 
@@ -30,15 +32,35 @@ bool touches(const world::ColorBand& a, const world::ColorBand& b) {
   return std::abs(a.top_mm - b.bottom_mm) <= kTouchToleranceMm || std::abs(b.top_mm - a.bottom_mm) <= kTouchToleranceMm;
 }
 
-// Radius of the disc on the carpet that the object's footprint fits in.
-double footprint_radius(const FieldObject& object) {
-  switch (object.kind) {
-    case ObjectKind::Beacon:
-    case ObjectKind::Ball: return object.radius_mm;
-    case ObjectKind::Goal:
-    case ObjectKind::Robot: return 0.5 * std::hypot(object.width_mm, object.depth_mm);
+// Where the sight line camera_xy + t·along (t in [0, 1]) crosses the object's footprint on the carpet: a disc
+// for a beacon or the ball, the rotated rectangle of a goal or a robot. Nothing when it misses.
+std::optional<std::pair<double, double>> footprint_crossing(const FieldObject& object, const Eigen::Vector2d& camera_xy,
+                                                            const Eigen::Vector2d& along) {
+  const Eigen::Vector2d from = camera_xy - object.position;
+  double t_in = 0, t_out = 1;
+  if (object.kind == ObjectKind::Goal || object.kind == ObjectKind::Robot) {
+    const Eigen::Vector2d facing(std::cos(object.facing_rad), std::sin(object.facing_rad));
+    const Eigen::Vector2d side(-facing.y(), facing.x());
+    // Slabs along the rectangle's two axes.
+    for (const auto& [axis, half] : {std::pair{facing, 0.5 * object.depth_mm}, std::pair{side, 0.5 * object.width_mm}}) {
+      const double start = from.dot(axis), rate = along.dot(axis);
+      if (std::abs(rate) < 1e-12) {
+        if (std::abs(start) > half) return std::nullopt;
+        continue;
+      }
+      const double a = (-half - start) / rate, b = (half - start) / rate;
+      t_in = std::max(t_in, std::min(a, b));
+      t_out = std::min(t_out, std::max(a, b));
+    }
+  } else {
+    const double a = along.squaredNorm(), b = 2 * from.dot(along), c = from.squaredNorm() - object.radius_mm * object.radius_mm;
+    const double discriminant = b * b - 4 * a * c;
+    if (a < 1e-12 || discriminant < 0) return std::nullopt;
+    t_in = std::max(t_in, (-b - std::sqrt(discriminant)) / (2 * a));
+    t_out = std::min(t_out, (-b + std::sqrt(discriminant)) / (2 * a));
   }
-  return 0;
+  if (t_in >= t_out) return std::nullopt;
+  return std::pair{t_in, t_out};
 }
 
 // Points whose projections bound the band's silhouette.
@@ -67,20 +89,26 @@ std::vector<Eigen::Vector3d> band_outline(const FieldObject& object, const world
   return points;
 }
 
-bool sight_line_blocked(const world::FieldStructure& field, int object, const world::ColorBand& band,
-                        const Eigen::Vector2d& camera_xy, const Eigen::Vector2d& target) {
+// The share of the band's height that other objects hide along one sight line from the camera (at
+// `camera_height_mm`) to `target` on the band's axis. Everything stands on the carpet, so an occluder the line
+// crosses hides the band from its bottom up to where the line from the camera over the occluder's top meets
+// the band: z* = h + (top − h) / t at the crossing t where the line is lowest over it (its far side when the
+// occluder is lower than the camera, its near side when taller).
+double hidden_height_share(const world::FieldStructure& field, int object, const world::ColorBand& band,
+                           const Eigen::Vector2d& camera_xy, double camera_height_mm, const Eigen::Vector2d& target) {
   const Eigen::Vector2d along = target - camera_xy;
-  const double length_squared = along.squaredNorm();
-  if (length_squared < 1e-9) return false;
+  if (along.squaredNorm() < 1e-9) return 0;
+  double hidden_up_to = band.bottom_mm;
   for (int other = 0; other < static_cast<int>(field.objects.size()); ++other) {
     if (other == object) continue;
-    const FieldObject& occluder = field.objects[other];
-    if (occluder.top_mm() <= band.bottom_mm) continue;  // too low to hide the band
-    const double t = (occluder.position - camera_xy).dot(along) / length_squared;
-    if (t <= 0 || t >= 1) continue;
-    if ((camera_xy + t * along - occluder.position).norm() < footprint_radius(occluder)) return true;
+    const FieldObject& occluder = field.objects[static_cast<std::size_t>(other)];
+    const auto crossing = footprint_crossing(occluder, camera_xy, along);
+    if (!crossing || crossing->first >= 1 - 1e-9) continue;
+    const double rise = occluder.top_mm() - camera_height_mm;
+    const double t = rise < 0 ? crossing->second : std::max(crossing->first, 1e-6);
+    hidden_up_to = std::max(hidden_up_to, camera_height_mm + rise / t);
   }
-  return false;
+  return std::clamp((hidden_up_to - band.bottom_mm) / (band.top_mm - band.bottom_mm), 0.0, 1.0);
 }
 
 // Half the width the object shows across the line of sight `across` (a unit vector).
@@ -91,22 +119,31 @@ double silhouette_half_width(const FieldObject& object, const Eigen::Vector2d& a
   return 0.5 * object.depth_mm * std::abs(facing.dot(across)) + 0.5 * object.width_mm * std::abs(side.dot(across));
 }
 
-// The share of sight lines across the object's silhouette that another object blocks, as the share of the
-// band the learner would find hidden (it rejects more than learning::ExtractionOptions::max_occluded_share).
+// The share of the band's silhouette other objects hide, over sight lines spread across its width, as the share
+// the learner would find hidden (it rejects more than learning::ExtractionOptions::max_occluded_share).
 double hidden_share(const world::FieldStructure& field, int object, const world::ColorBand& band,
-                    const Eigen::Vector2d& camera_xy) {
-  constexpr int kSightLines = 9;
-  const FieldObject& target = field.objects[object];
+                    const world::CameraPose& camera) {
+  constexpr int kSightLines = 36;
+  const FieldObject& target = field.objects[static_cast<std::size_t>(object)];
+  const Eigen::Vector2d camera_xy = camera.position.head<2>();
   const Eigen::Vector2d towards = target.position - camera_xy;
   if (towards.squaredNorm() < 1e-9) return 0;
   const Eigen::Vector2d across = Eigen::Vector2d(-towards.y(), towards.x()).normalized();
   const double half_width = silhouette_half_width(target, across);
-  int blocked = 0;
+  double hidden = 0, weight = 0;
   for (int i = 0; i < kSightLines; ++i) {
+    // Each line ends where it meets the object's near surface, not at its axis, and counts as many pixels as
+    // the band's height spans there (∝ 1 / distance): seen aslant, a goal's near corner fills more of the image
+    // than its far side.
     const double offset = half_width * (2.0 * (i + 0.5) / kSightLines - 1.0);
-    blocked += sight_line_blocked(field, object, band, camera_xy, target.position + offset * across);
+    const Eigen::Vector2d on_axis = target.position + offset * across;
+    const auto surface = footprint_crossing(target, camera_xy, on_axis - camera_xy);
+    const Eigen::Vector2d seen = surface ? Eigen::Vector2d(camera_xy + surface->first * (on_axis - camera_xy)) : on_axis;
+    const double pixels = 1.0 / std::max(1.0, (seen - camera_xy).norm());
+    hidden += pixels * hidden_height_share(field, object, band, camera_xy, camera.position.z(), seen);
+    weight += pixels;
   }
-  return static_cast<double>(blocked) / kSightLines;
+  return hidden / weight;
 }
 
 // Whether another band of the object, of another color, touches this one: learning it needs that band as anchor.
@@ -173,7 +210,8 @@ BandView view_band(const world::FieldStructure& field, int object, int band, con
   view.eroded_area_px = std::max(0.0, inside_width - 2 * options.erosion_px) *
                         std::max(0.0, inside_height - 2 * options.erosion_px);
   view.inside_share = box_area > 0 ? view.area_px / box_area : 0;
-  view.occluded = hidden_share(field, object, colored, camera_xy) > options.max_hidden_share;
+  view.hidden_share = hidden_share(field, object, colored, camera);
+  view.occluded = view.hidden_share > options.max_hidden_share;
   if (has_touching_band(target, band) && view.range_mm > 0)
     view.anchor_reachable = options.intrinsics.fx() * options.look_position_error_mm / view.range_mm <=
                             options.anchor_search_px + (u_max - u_min);

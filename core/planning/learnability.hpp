@@ -36,11 +36,14 @@ struct ViewOptions {
   // must still hold this many pixels (learning::ExtractionOptions: a 2 px margin, 30 pixels a frame; twice
   // that, because the robot stands anywhere in the cell: at 40, pink bands kept 25-28 pixels where it stood).
   double erosion_px = 2, min_eroded_area_px = 60;
-  // Of the sight lines across the object's silhouette, the share other objects may block: the learner rejects a
-  // part hidden by more than learning::ExtractionOptions::max_occluded_share (35%). Three lines, to the centre
-  // and half way to either side, called every pose 50-80° off the axis of a goal with a goalkeeper in front of
-  // it occluded (at most 22% hidden) and left the plans poses where the learner found 39-43% (challenge-6).
-  double max_hidden_share = 0.35;
+  // The share of the object's silhouette other objects may hide, estimated over sight lines across it (each
+  // hiding the band from its bottom up to where the line over the occluder's top meets it). The learner rejects
+  // a part hidden by more than learning::ExtractionOptions::max_occluded_share (35%): a margin below that,
+  // because the robot looks from where it stood, not from the cell's centre. Nine lines, each blocked or not,
+  // with no margin, passed cells at 3 of 9 (33%) where the goals were 36% hidden where the robot stood
+  // (heldout-1, 3 of 15 global plans); three lines called every pose 50-80° off the axis of challenge-6's goal
+  // occluded (at most 22% hidden to the learner).
+  double max_hidden_share = 0.30;
   // A band touching another band of its object is learned anchored by that band: the neighbour's blob must be
   // found within the anchor search (learning::ExtractionOptions::anchor_search_px) of where the believed pose
   // puts it, i.e. its shift must not exceed the search plus the band's width. A position error e across the line
@@ -64,7 +67,8 @@ struct BandView {
   double eroded_area_px = 0;   // of that box eroded by the options' erosion_px
   double inside_share = 0;     // of the projected box inside the image
   Eigen::Vector2d box_min_px = Eigen::Vector2d::Zero(), box_max_px = Eigen::Vector2d::Zero();  // projected box
-  bool occluded = false;       // other objects hide more than max_hidden_share of it
+  double hidden_share = 0;     // of its silhouette that other objects hide (sight lines across it)
+  bool occluded = false;       // hidden_share above max_hidden_share
   bool anchor_reachable = true;  // no touching band, or the pose error keeps it within the anchor search
   bool usable = false;         // all of the options' conditions hold
 };

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include "core/learning/sample_extraction.hpp"
 #include "core/learning/structure_view.hpp"
 #include "core/planning/learnability.hpp"
 #include "tests/planning/default_field.hpp"
@@ -36,7 +37,10 @@ TEST(Occlusion, TheFmCallsAGoalHiddenWhereTheLearnerFindsMoreThanItsLimitHidden)
   const world::FieldStructure field = field_with_goalkeeper();
   const int goal = static_cast<int>(field.find("goal-yellow") - field.objects.data());
   const ViewOptions options;
+  const double learner_limit = learning::ExtractionOptions{}.max_occluded_share;
+  ASSERT_LT(options.max_hidden_share, learner_limit) << "the FM keeps a margin below the learner's limit";
   int compared = 0, hidden_views = 0, optimistic = 0, conservative = 0;
+  double worst_error = 0;
   // Poses 1.2 m from the goal's centre on an arc across the field side, facing it.
   for (double off_axis_deg = -80; off_axis_deg <= 80; off_axis_deg += 5) {
     const double angle = world::deg_to_rad(180 + off_axis_deg);
@@ -45,25 +49,30 @@ TEST(Occlusion, TheFmCallsAGoalHiddenWhereTheLearnerFindsMoreThanItsLimitHidden)
     const BandView view = view_band(field, goal, 0, body, 0.0, options);
     const world::CameraPose camera = world::camera_pose(body, view.head, {}, options.head_geometry);
     const double hidden = learner_hidden_share(field, goal, 0, camera, options.intrinsics);
-    // Near the limit either answer is fair: the FM's sight lines are nine samples of the silhouette's width.
-    if (std::abs(hidden - options.max_hidden_share) < 0.1) continue;
+    worst_error = std::max(worst_error, std::abs(view.hidden_share - hidden));
+    // Between the FM's limit and the learner's either answer is fair: that is the margin.
+    const bool too_hidden = hidden > learner_limit, clear = hidden < options.max_hidden_share;
+    if (!too_hidden && !clear) continue;
     ++compared;
-    const bool too_hidden = hidden > options.max_hidden_share;
     hidden_views += too_hidden;
     optimistic += too_hidden && !view.occluded;
-    conservative += !too_hidden && view.occluded;
+    conservative += clear && view.occluded;
     if (too_hidden != view.occluded)
-      std::printf("%+.0f deg off the axis: learner %.2f hidden, FM occluded %d\n", off_axis_deg, hidden, view.occluded);
+      std::printf("%+.0f deg off the axis: learner %.2f hidden, FM %.2f\n", off_axis_deg, hidden, view.hidden_share);
   }
-  std::printf("compared %d views, %d hidden beyond the limit; the FM optimistic in %d, conservative in %d\n",
-              compared, hidden_views, optimistic, conservative);
+  std::printf("compared %d views, %d hidden beyond the learner's limit; the FM optimistic in %d, conservative in %d; "
+              "its share at most %.3f off the learner's\n", compared, hidden_views, optimistic, conservative, worst_error);
   EXPECT_GE(compared, 20);
   EXPECT_GE(hidden_views, 5);
   // A plan through a pose the learner then rejects fails: never.
   EXPECT_EQ(optimistic, 0);
-  // Measured: 2 of 25 (50° off the axis, 22% hidden). Three sight lines (to the centre and half way to either
-  // side) called 14 of 25 occluded that the learner finds at most 22% hidden, every pose 50-80° off the axis.
-  EXPECT_LE(conservative, 2);
+  // The estimate errs high aslant: measured 0.104 at most (40° off the axis). Nine lines, each blocked or not
+  // and ending at the goal's axis, were up to 0.16 high.
+  EXPECT_LE(worst_error, 0.12);
+  // Measured: 4 of 31, 45-50° off the axis, 22-27% hidden, the FM's 0.30-0.33 at its 0.30. Three sight lines (to
+  // the centre and half way to either side) called 14 of 25 occluded that the learner finds at most 22% hidden,
+  // every pose 50-80° off the axis.
+  EXPECT_LE(conservative, 4);
 }
 
 }  // namespace
