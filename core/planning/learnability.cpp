@@ -90,10 +90,10 @@ std::vector<Eigen::Vector3d> band_outline(const FieldObject& object, const world
 }
 
 // The share of the band's height that other objects hide along one sight line from the camera (at
-// `camera_height_mm`) to `target` on the band's axis. Everything stands on the carpet, so an occluder the line
-// crosses hides the band from its bottom up to where the line from the camera over the occluder's top meets
-// the band: z* = h + (top − h) / t at the crossing t where the line is lowest over it (its far side when the
-// occluder is lower than the camera, its near side when taller).
+// `camera_height_mm`) to `target`, a point of the band's near surface. Everything stands on the carpet, so an
+// occluder the line crosses hides the band from its bottom up to where the line from the camera over the
+// occluder's top meets the band: z* = h + (top − h) / t at the crossing t where the line is lowest over it
+// (its far side when the occluder is lower than the camera, its near side when taller).
 double hidden_height_share(const world::FieldStructure& field, int object, const world::ColorBand& band,
                            const Eigen::Vector2d& camera_xy, double camera_height_mm, const Eigen::Vector2d& target) {
   const Eigen::Vector2d along = target - camera_xy;
