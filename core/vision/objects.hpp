@@ -117,7 +117,7 @@ class ObjectRecognizer {
   };
   void collect_candidates(std::span<const Region> regions);
   void find_beacons(std::span<const Region> regions, const color::LabelImage& labels, FrameObjects& out);
-  void find_goals(const RegionExtractor& regions, const color::LabelImage& labels, FrameObjects& out);
+  void find_goals(const RegionExtractor& extracted, const color::LabelImage& labels, FrameObjects& out);
   void find_ball(std::span<const Region> regions, const color::LabelImage& labels, FrameObjects& out);
   void find_carpet(const RegionExtractor& regions, const color::LabelImage& labels, FrameObjects& out) const;
   void find_line_points(const color::LabelImage& labels, FrameObjects& out) const;
