@@ -1,7 +1,5 @@
 #include "core/learning/known_color_tracker.hpp"
 
-#include <algorithm>
-
 namespace autocolor::learning {
 
 KnownColorTracker::KnownColorTracker(agent::Robot& robot, const world::FieldStructure& field, std::mt19937_64& rng,
@@ -14,10 +12,10 @@ std::optional<agent::CameraFrame> KnownColorTracker::next_frame(const color::Col
   return step->frame;
 }
 
-PoseUncertainty KnownColorTracker::uncertainty() const {
-  const PoseUncertainty spread = filter_spread(localizer_.estimate());
-  return {std::max(min_uncertainty_.position_mm, spread.position_mm),
-          std::max(min_uncertainty_.heading_rad, spread.heading_rad)};
+PoseUncertainty KnownColorTracker::uncertainty() const { return floored_spread(localizer_.estimate(), min_uncertainty_); }
+
+SessionStart believed_start(const localization::PoseEstimate& estimate, const KnownColorTrackerOptions& options) {
+  return {estimate.mean, floored_spread(estimate, options.min_uncertainty)};
 }
 
 }  // namespace autocolor::learning

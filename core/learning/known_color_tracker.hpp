@@ -8,6 +8,7 @@
 #include <random>
 
 #include "core/agent/localizing_robot.hpp"
+#include "core/learning/learning_session.hpp"
 #include "core/learning/pose_tracker.hpp"
 #include "core/world/field.hpp"
 
@@ -49,5 +50,9 @@ class KnownColorTracker final : public PoseTracker {
   PoseUncertainty min_uncertainty_;
   agent::LocalizingRobot localizer_;
 };
+
+// Where a session starts when the robot only believes its pose (the daemon relearning a light where it stands):
+// the localizer's estimate, with its spread floored as this tracker floors its own.
+SessionStart believed_start(const localization::PoseEstimate& estimate, const KnownColorTrackerOptions& options = {});
 
 }  // namespace autocolor::learning

@@ -36,10 +36,10 @@ class Session {
         on_step_(on_step),
         result_{LearnedColors(options.fit), {}, {}, 0, 0, {}} {}
 
-  SessionResult run(const world::Pose2D& start, std::span<const LearningStep> plan) {
+  SessionResult run(const SessionStart& start, std::span<const LearningStep> plan) {
     const double started = robot_.now();
     start_ = start;
-    tracker_.start_at(start);
+    tracker_.start_at(start.pose);
     for (FieldColor color : {FieldColor::Green, FieldColor::White}) scan(color);
     for (const LearningStep& step : plan) move_and_learn(step);
     robot_.set_head(options_.walking_head);
@@ -88,14 +88,14 @@ class Session {
     }
   }
 
-  // Samples `color` in one frame into `samples`, keeping the outcome's counts. `exact_pose`: the robot has not
-  // moved from the known start pose, so the pose is certain whatever the tracker's spread.
+  // Samples `color` in one frame into `samples`, keeping the outcome's counts. `standing`: the robot has not
+  // moved from the start, so the pose is the start's and as sure as it, whatever the tracker's spread.
   // At a planned pose the same frame also gives white (the lines and poles seen from there) to the white pool.
   void sample_frame(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples,
-                    const std::optional<world::Pose2D>& exact_pose = std::nullopt) {
+                    const std::optional<SessionStart>& standing = std::nullopt) {
     const agent::CameraFrame seen = frame();
-    const BelievedView view{exact_pose.value_or(tracker_.pose()), seen.head,
-                            exact_pose ? PoseUncertainty{} : tracker_.uncertainty(), options_.head_geometry};
+    const BelievedView view{standing ? standing->pose : tracker_.pose(), seen.head,
+                            standing ? standing->uncertainty : tracker_.uncertainty(), options_.head_geometry};
     if (!outcome.scanned && result_.colors.knows(FieldColor::White) && pools_white()) {
       const ExtractionResult white = extract_color_samples(field_, intrinsics_, view, seen.image, FieldColor::White,
                                                            result_.colors.map(), options_.extraction);
@@ -137,15 +137,15 @@ class Session {
   }
 
   void pan_scan(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples,
-                const std::optional<world::Pose2D>& exact_pose) {
+                const std::optional<SessionStart>& standing) {
     for (double tilt : options_.scan_tilts_rad)
       for (double pan : options_.scan_pans_rad) {
         settle_head({pan, tilt});
-        for (int i = 0; i < options_.frames_per_scan_pan; ++i) sample_frame(color, outcome, samples, exact_pose);
+        for (int i = 0; i < options_.frames_per_scan_pan; ++i) sample_frame(color, outcome, samples, standing);
       }
   }
 
-  // Green from the carpet and white from the lines, panning the head at the start pose, known exactly there.
+  // Green from the carpet and white from the lines, panning the head at the start pose, as sure as the start is.
   // A start that shows no line near enough for white (all of them behind it, or too thin after the margin)
   // turns in place to where the structure puts the most and scans again: the turn keeps the position, and the
   // view registration takes out the heading error the turn leaves.
@@ -154,13 +154,14 @@ class Session {
     outcome.scanned = true;
     std::vector<cv::Vec3b> samples;
     pan_scan(color, outcome, samples, start_);
-    outcome.believed_pose = start_;
+    outcome.believed_pose = start_.pose;
+    outcome.uncertainty = start_.uncertainty;
     if (color == FieldColor::White && samples.size() < options_.extraction.min_pixels) {
       const std::optional<double> heading =
-          choose_line_scan_heading(field_, intrinsics_, options_.head_geometry, start_, options_.scan_pans_rad,
+          choose_line_scan_heading(field_, intrinsics_, options_.head_geometry, start_.pose, options_.scan_pans_rad,
                                    options_.scan_tilts_rad, options_.extraction.margin_px, options_.line_scan_headings);
       if (heading) {
-        walk_to({start_.x, start_.y, *heading});
+        walk_to({start_.pose.x, start_.pose.y, *heading});
         pan_scan(color, outcome, samples, std::nullopt);
         outcome.believed_pose = tracker_.pose();
         outcome.uncertainty = tracker_.uncertainty();
@@ -251,7 +252,7 @@ class Session {
   std::mt19937_64& rng_;
   const StepCallback& on_step_;
   SessionResult result_;
-  world::Pose2D start_;
+  SessionStart start_{world::Pose2D{}};
   std::vector<cv::Vec3b> white_pool_;
   std::size_t scanned_white_samples_ = 0;
   std::size_t illumination_candidates_ = 0;  // frames offered to the illumination's sample so far
@@ -259,7 +260,7 @@ class Session {
 
 }  // namespace
 
-SessionResult run_learning_session(agent::Robot& robot, const world::FieldStructure& field, const world::Pose2D& start,
+SessionResult run_learning_session(agent::Robot& robot, const world::FieldStructure& field, const SessionStart& start,
                                    std::span<const LearningStep> plan, PoseTracker& tracker,
                                    const SessionOptions& options, std::mt19937_64& rng, const StepCallback& on_step) {
   if (const std::string error = options.validation_error(); !error.empty())

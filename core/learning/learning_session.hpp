@@ -23,6 +23,17 @@
 
 namespace autocolor::learning {
 
+// Where a session begins. Table I's robot stands at the paper's known start pose: no uncertainty, the start scan
+// takes the structure as placed. A daemon relearning a light starts wherever its filter believes it stands,
+// some centimetres off: with that spread the scan registers and erodes its regions as a planned look does (taken
+// as exact, a white pole's region a few pixels beside the pole taught white the wall behind it).
+struct SessionStart {
+  SessionStart(const world::Pose2D& known) : pose(known) {}  // NOLINT(google-explicit-constructor): the paper's case
+  SessionStart(const world::Pose2D& believed, const PoseUncertainty& spread) : pose(believed), uncertainty(spread) {}
+  world::Pose2D pose;
+  PoseUncertainty uncertainty;  // zero: known exactly
+};
+
 // One planned step: go to `target` and learn `color` there.
 struct LearningStep {
   world::Pose2D target;
@@ -97,10 +108,10 @@ struct SessionResult {
 
 using StepCallback = std::function<void(const StepOutcome&)>;
 
-// The robot must stand at `start` (the tracker starts there); frames come through the tracker, commands go to
+// The robot must stand at `start.pose` (the tracker starts there); frames come through the tracker, commands go to
 // `robot` (the one the tracker takes its frames from). Throws std::runtime_error when the robot's camera ends
 // mid-session, std::invalid_argument for invalid options. Randomness only from `rng`.
-SessionResult run_learning_session(agent::Robot& robot, const world::FieldStructure& field, const world::Pose2D& start,
+SessionResult run_learning_session(agent::Robot& robot, const world::FieldStructure& field, const SessionStart& start,
                                    std::span<const LearningStep> plan, PoseTracker& tracker,
                                    const SessionOptions& options, std::mt19937_64& rng,
                                    const StepCallback& on_step = {});

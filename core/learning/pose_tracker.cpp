@@ -13,6 +13,11 @@ PoseUncertainty filter_spread(const localization::PoseEstimate& estimate) {
   return {std::sqrt(std::max(0.0, position.eigenvalues().maxCoeff())), std::sqrt(std::max(0.0, covariance(2, 2)))};
 }
 
+PoseUncertainty floored_spread(const localization::PoseEstimate& estimate, const PoseUncertainty& floor) {
+  const PoseUncertainty spread = filter_spread(estimate);
+  return {std::max(floor.position_mm, spread.position_mm), std::max(floor.heading_rad, spread.heading_rad)};
+}
+
 void DeadReckoning::start_at(const world::Pose2D& start) {
   robot_.take_odometry();
   pose_ = start;

@@ -30,6 +30,8 @@ class PoseTracker {
 // A particle filter's estimate as a tracker's uncertainty: the larger position sd of its covariance (the major
 // axis) and its heading sd.
 PoseUncertainty filter_spread(const localization::PoseEstimate& estimate);
+// The same, never below `floor` in either part (a filter's spread understates its error).
+PoseUncertainty floored_spread(const localization::PoseEstimate& estimate, const PoseUncertainty& floor);
 
 // How fast odometry's error grows (one sigma): for legs that slip, a share of the distance walked and turned.
 // The defaults are an ERS-7 walk's (slip of 6% of the distance, 8% of the turn, drift of 3.4° a metre).

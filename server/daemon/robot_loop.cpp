@@ -122,6 +122,7 @@ class RobotLoop::Run final : public LearningObserver {
         learner_(localizer_, loop.planner_, loop.options_.session, loop.options_.min_adapter_session_interval_s, rng_, *this) {
     if (loop.world_.start_pose) {
       localizer_.start_at(*loop.world_.start_pose, rng_);
+      learner_.set_known_start(loop.world_.start_pose);
     } else {
       localizer_.start_lost(rng_);
     }
@@ -156,8 +157,8 @@ class RobotLoop::Run final : public LearningObserver {
     return "learned " + utc_stamp(unix_now()) + " UTC";
   }
 
-  void on_plan(const LearningPlan& plan, const world::Pose2D& start, std::size_t total_steps) override {
-    planned_path_ = {start};
+  void on_plan(const LearningPlan& plan, const learning::SessionStart& start, std::size_t total_steps) override {
+    planned_path_ = {start.pose};
     std::string steps;
     for (const learning::LearningStep& step : plan.steps) {
       planned_path_.push_back(step.target);
@@ -167,7 +168,12 @@ class RobotLoop::Run final : public LearningObserver {
     ++sessions_;
     learning_steps_done_ = 0;
     learning_origin_ = "learning its colors (" + plan.method + ")";
-    const std::string message = "plan by the " + plan.method + ": green and white by scanning, then" + steps;
+    const std::string message =
+        "plan by the " + plan.method +
+        format(": green and white by scanning at the believed (%.0f, %.0f, %.0f°), sd %.0f mm, %.1f°, then",
+               start.pose.x, start.pose.y, world::rad_to_deg(start.pose.theta), start.uncertainty.position_mm,
+               world::rad_to_deg(start.uncertainty.heading_rad)) +
+        steps;
     log(EventLevel::Info, "learning.plan", message);
     if (ticket_) ticket_->report(0.5 / static_cast<double>(total_steps), "planned: " + plan.method);
   }
@@ -280,8 +286,10 @@ class RobotLoop::Run final : public LearningObserver {
     channels_.metrics.add_stage_time(Stage::Illumination, snapshot->stage_times.illumination_ms / 1e3);
     publish(std::move(snapshot));
 
-    if (loop_.options_.wander && description_.can_move)
+    if (loop_.options_.wander && description_.can_move) {
+      learner_.set_known_start(std::nullopt);  // it walks away from the start
       wander_.step(loop_.robot_, frame.time_s, map ? &localizer_.vision().labels() : nullptr);
+    }
     if (paced_) pacer_.wait_for(frame.time_s, loop_.stop_requested_);
   }
 

@@ -87,11 +87,14 @@ std::optional<agent::KnownIllumination> SessionLearner::learn(const std::string&
   summary_ = {};
   agent::Robot& robot = localizer_.robot();
   robot.stop_walking();
-  const world::Pose2D start = localizer_.believed_pose();
+  // Away from the known start the robot only believes where it stands: the session scans with the filter's spread.
+  const learning::SessionStart start =
+      known_start_ ? learning::SessionStart(*known_start_) : learning::believed_start(localizer_.estimate());
+  known_start_.reset();
   ObservedTracker tracker(localizer_, rng_, observer_);
   learning::SessionResult result;
   try {
-    const LearningPlan plan = planner_.plan(start);
+    const LearningPlan plan = planner_.plan(start.pose);
     // Green and white by scanning, then one step per planned color.
     const std::size_t total_steps = 2 + plan.steps.size();
     observer_.on_plan(plan, start, total_steps);

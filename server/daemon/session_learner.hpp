@@ -24,7 +24,7 @@ class LearningObserver {
   virtual ~LearningObserver() = default;
   // The name the next learned illumination gets (`index`: the adapter's number for it).
   virtual std::string name_for_new_illumination(std::size_t index) = 0;
-  virtual void on_plan(const LearningPlan& plan, const world::Pose2D& start, std::size_t total_steps) = 0;
+  virtual void on_plan(const LearningPlan& plan, const learning::SessionStart& start, std::size_t total_steps) = 0;
   // After each frame the session took; `session` holds what `known` made of it (nullptr: nothing known yet)
   // and the session's pose. False stops the session.
   virtual bool on_frame(const agent::CameraFrame& frame, const color::ColorMap* known,
@@ -53,8 +53,12 @@ class SessionLearner final : public agent::IlluminationLearner {
   // The look before a new illumination is learned (agent::confirmation_look at the session's look-around tilt);
   // its frames go to the observer's on_look_frame().
   std::vector<agent::CameraFrame> confirmation_views(double time_s) override;
-  // A session from where the robot believes it stands; the result is named `name`.
+  // A session from where the robot stands (see set_known_start); the result is named `name`.
   std::optional<agent::KnownIllumination> learn(const std::string& name);
+  // The robot stands at the field's known start pose: the loop put it there and it has not walked since. The next
+  // session scans from it as known exactly; without it (nullopt, and after any session) a session starts from the
+  // localizer's belief with the filter's spread.
+  void set_known_start(const std::optional<world::Pose2D>& pose) { known_start_ = pose; }
 
   const SessionSummary& last_summary() const { return summary_; }
 
@@ -65,6 +69,7 @@ class SessionLearner final : public agent::IlluminationLearner {
   agent::ConfirmationLookOptions look_;
   double min_interval_s_;
   std::optional<double> last_ended_s_;
+  std::optional<world::Pose2D> known_start_;
   std::mt19937_64& rng_;
   LearningObserver& observer_;
   SessionSummary summary_;

@@ -249,6 +249,64 @@ TEST(SimulatedLearning, AStartThatSeesNoLineTurnsInPlaceAndLearnsWhite) {
   EXPECT_GE(white_score.precision(), 0.9);
 }
 
+// A daemon relearns a light wherever it stands, and it only believes where: here 67 mm and 3° off under 2800 K.
+// Taken as exact, the start scan's white regions lie beside the poles and lines, on the wall and floor behind,
+// and white then claims the yellow goal too. With the filter's spread the scan registers its view and finds the
+// lines by the carpet around them.
+TEST(SimulatedLearning, AStartKnownOnlyByBeliefScansWhiteWithItsSpread) {
+  scenario::Scenario scene = default_scenario();
+  scene.lighting = scenario::LightingSchedule::constant({1000, 2800});
+  sim::SimulatedRobotOptions robot_options;
+  robot_options.start_pose_index = 3;
+  robot_options.seed = 14;
+  const world::Pose2D believed =
+      world::compose(scene.start_poses.at(robot_options.start_pose_index), {-60, 30, world::deg_to_rad(-3)});
+
+  sim::FrameSimulator simulator(scene);
+  std::vector<color::LabelledFrame> frames;
+  sim::SimulatedFrame frame;
+  std::mt19937_64 render_rng(98);
+  for (const world::CameraPose& camera : looking_poses(scene.field, 20, 98)) {
+    simulator.render(camera, scene.lighting.at(0), render_rng, frame);
+    frames.push_back({frame.image.clone(), frame.labels.clone()});
+  }
+  struct WhiteScore {
+    double precision;     // over the field colors' pixels (color::evaluate_segmentation)
+    double yellow_taken;  // the share of yellow's pixels labelled white
+  };
+  const std::vector<std::string> names(color::kFieldColorNames.begin(), color::kFieldColorNames.end());
+  auto scan_from = [&](const SessionStart& start) {
+    sim::SimulatedRobot robot(scene, robot_options);
+    std::mt19937_64 rng(3), filter_rng(4);
+    KnownColorTracker tracker(robot, scene.field, filter_rng);
+    const SessionResult result = run_learning_session(robot, scene.field, start, {}, tracker, SessionOptions{}, rng);
+    EXPECT_TRUE(result.steps.at(1).learned) << result.steps.at(1).message;
+    const color::ColorMap* map = result.colors.map();
+    if (!map) return WhiteScore{0, 1};
+    double yellow = 0, yellow_as_white = 0;
+    for (const color::LabelledFrame& truth : frames) {
+      const color::LabelImage labels = map->apply(truth.image);
+      for (int v = 0; v < labels.rows; ++v)
+        for (int u = 0; u < labels.cols; ++u) {
+          if (truth.labels(v, u) != color::label_of(FieldColor::Yellow)) continue;
+          ++yellow;
+          yellow_as_white += labels(v, u) == color::label_of(FieldColor::White);
+        }
+    }
+    const color::SegmentationScore score = color::evaluate_segmentation(*map, frames, names);
+    return WhiteScore{score.per_label[color::label_of(FieldColor::White)].precision(), yellow_as_white / yellow};
+  };
+  const WhiteScore as_exact = scan_from(SessionStart(believed));
+  const WhiteScore with_spread = scan_from(SessionStart(believed, KnownColorTrackerOptions{}.min_uncertainty));
+  std::cout << "taken as exact: white precision " << as_exact.precision << ", yellow labelled white "
+            << as_exact.yellow_taken << "; with its spread: " << with_spread.precision << ", "
+            << with_spread.yellow_taken << "\n";
+  EXPECT_LT(as_exact.precision, 0.8);  // the failure this guards against
+  EXPECT_GT(as_exact.yellow_taken, 0.3);
+  EXPECT_GE(with_spread.precision, 0.95);
+  EXPECT_LE(with_spread.yellow_taken, 0.02);
+}
+
 // The simulated camera's lens darkens red, green and blue to 0.30, 0.42 and 0.72 at the corners. From its start
 // pose the robot sees enough near carpet to measure that itself: green and blue, the carpet's strong channels,
 // within 0.03. The carpet's red is clipped at 0 by the camera's boost, so red takes green's gain.

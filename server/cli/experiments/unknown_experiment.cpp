@@ -77,7 +77,7 @@ class SessionLearner final : public agent::IlluminationLearner {
     // the robot's localizer, which saw none of its frames, then restarts where the session ended.
     learning::KnownColorTracker tracker(localizer_.robot(), field_, rng_);
     const learning::SessionResult result = learning::run_learning_session(
-        localizer_.robot(), field_, localizer_.believed_pose(), plan, tracker, options_, rng_);
+        localizer_.robot(), field_, learning::believed_start(localizer_.estimate()), plan, tracker, options_, rng_);
     localizer_.start_at(result.believed_pose, rng_);
     learn_s = localizer_.robot().now() - time_s;
     if (!result.colors.map() || result.illumination_histograms.size() < illumination::IlluminationModel::kMinHistograms) {
