@@ -145,7 +145,11 @@ class Session {
       }
   }
 
-  // Green from the carpet and white from the lines, panning the head at the start pose, as sure as the start is.
+  // Green from the carpet and white from the lines, panning the head at the start pose. White is placed as surely
+  // as the start is known: its lines and poles are a few pixels wide, and a few centimetres put them beside
+  // themselves. The carpet fills most of every scan frame, so its start is taken as exact: what a belief misplaces
+  // is a fringe the robust fit drops, while the margin a believed start needs (45-63 px from 40-46 mm and 3-4°,
+  // nothing known to register by) rejected the carpet or left it a few hundred pixels (daemon, two of ten cases).
   // A start that shows no line near enough for white (all of them behind it, or too thin after the margin)
   // turns in place to where the structure puts the most and scans again: the turn keeps the position, and the
   // view registration takes out the heading error the turn leaves.
@@ -153,9 +157,10 @@ class Session {
     StepOutcome outcome = begin(color);
     outcome.scanned = true;
     std::vector<cv::Vec3b> samples;
-    pan_scan(color, outcome, samples, start_);
-    outcome.believed_pose = start_.pose;
-    outcome.uncertainty = start_.uncertainty;
+    const SessionStart standing = color == FieldColor::Green ? SessionStart(start_.pose) : start_;
+    pan_scan(color, outcome, samples, standing);
+    outcome.believed_pose = standing.pose;
+    outcome.uncertainty = standing.uncertainty;
     if (color == FieldColor::White && samples.size() < options_.extraction.min_pixels) {
       const std::optional<double> heading =
           choose_line_scan_heading(field_, intrinsics_, options_.head_geometry, start_.pose, options_.scan_pans_rad,

@@ -168,12 +168,13 @@ class RobotLoop::Run final : public LearningObserver {
     ++sessions_;
     learning_steps_done_ = 0;
     learning_origin_ = "learning its colors (" + plan.method + ")";
-    const std::string message =
-        "plan by the " + plan.method +
-        format(": green and white by scanning at the believed (%.0f, %.0f, %.0f°), sd %.0f mm, %.1f°, then",
-               start.pose.x, start.pose.y, world::rad_to_deg(start.pose.theta), start.uncertainty.position_mm,
-               world::rad_to_deg(start.uncertainty.heading_rad)) +
-        steps;
+    const bool known = start.uncertainty.position_mm == 0 && start.uncertainty.heading_rad == 0;
+    const std::string where =
+        format("(%.0f, %.0f, %.0f°)", start.pose.x, start.pose.y, world::rad_to_deg(start.pose.theta)) +
+        (known ? "" : format(", sd %.0f mm, %.1f°", start.uncertainty.position_mm,
+                             world::rad_to_deg(start.uncertainty.heading_rad)));
+    const std::string message = "plan by the " + plan.method + ": green and white by scanning at the " +
+                                (known ? "known start " : "believed ") + where + ", then" + steps;
     log(EventLevel::Info, "learning.plan", message);
     if (ticket_) ticket_->report(0.5 / static_cast<double>(total_steps), "planned: " + plan.method);
   }
