@@ -48,6 +48,19 @@ std::vector<world::CameraPose> looking_poses(const world::FieldStructure& field,
   return poses;
 }
 
+// `count` ground-truth frames under the scenario's first light, from looking_poses(…, seed).
+std::vector<color::LabelledFrame> ground_truth_frames(const scenario::Scenario& scene, int count, std::uint64_t seed) {
+  sim::FrameSimulator simulator(scene);
+  std::vector<color::LabelledFrame> frames;
+  sim::SimulatedFrame frame;
+  std::mt19937_64 rng(seed);
+  for (const world::CameraPose& camera : looking_poses(scene.field, count, seed)) {
+    simulator.render(camera, scene.lighting.at(0), rng, frame);
+    frames.push_back({frame.image.clone(), frame.labels.clone()});
+  }
+  return frames;
+}
+
 TEST(SimulatedLearning, ProjectionMatchesTheSimulatorsGroundTruth) {
   // Both cast pixel-centre rays through the same camera model against the same solids; they differ only at
   // silhouette edges (single precision in the simulator) and where a line meets the carpet's edge.
@@ -233,14 +246,7 @@ TEST(SimulatedLearning, AStartThatSeesNoLineTurnsInPlaceAndLearnsWhite) {
   EXPECT_LT(std::hypot(white.believed_pose.x - start.x, white.believed_pose.y - start.y), 100);
   EXPECT_GT(scanned_line_pixels(scene.field, white.believed_pose, SessionOptions{}), 30);
 
-  sim::FrameSimulator simulator(scene);
-  std::vector<color::LabelledFrame> frames;
-  sim::SimulatedFrame frame;
-  std::mt19937_64 rng(98);
-  for (const world::CameraPose& camera : looking_poses(scene.field, 20, 98)) {
-    simulator.render(camera, scene.lighting.at(0), rng, frame);
-    frames.push_back({frame.image.clone(), frame.labels.clone()});
-  }
+  const std::vector<color::LabelledFrame> frames = ground_truth_frames(scene, 20, 98);
   const std::vector<std::string> names(color::kFieldColorNames.begin(), color::kFieldColorNames.end());
   const color::SegmentationScore score = color::evaluate_segmentation(*session.colors.map(), frames, names);
   const color::LabelScore& white_score = score.per_label[color::label_of(FieldColor::White)];
@@ -262,14 +268,7 @@ TEST(SimulatedLearning, AStartKnownOnlyByBeliefScansWhiteWithItsSpread) {
   const world::Pose2D believed =
       world::compose(scene.start_poses.at(robot_options.start_pose_index), {-60, 30, world::deg_to_rad(-3)});
 
-  sim::FrameSimulator simulator(scene);
-  std::vector<color::LabelledFrame> frames;
-  sim::SimulatedFrame frame;
-  std::mt19937_64 render_rng(98);
-  for (const world::CameraPose& camera : looking_poses(scene.field, 20, 98)) {
-    simulator.render(camera, scene.lighting.at(0), render_rng, frame);
-    frames.push_back({frame.image.clone(), frame.labels.clone()});
-  }
+  const std::vector<color::LabelledFrame> frames = ground_truth_frames(scene, 20, 98);
   struct WhiteScore {
     double precision;     // over the field colors' pixels (color::evaluate_segmentation)
     double yellow_taken;  // the share of yellow's pixels labelled white
