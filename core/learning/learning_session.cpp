@@ -149,7 +149,7 @@ class Session {
   // as the start is known: its lines and poles are a few pixels wide, and a few centimetres put them beside
   // themselves. The carpet fills most of every scan frame, so its start is taken as exact: what a belief misplaces
   // is a fringe the robust fit drops, while the margin a believed start needs (45-63 px from 40-46 mm and 3-4°,
-  // nothing known to register by) rejected the carpet or left it a few hundred pixels (daemon, two of ten cases).
+  // nothing known to register by) rejected the carpet or left it a few hundred pixels (daemon, two of five cases).
   // A start that shows no line near enough for white (all of them behind it, or too thin after the margin)
   // turns in place to where the structure puts the most and scans again: the turn keeps the position, and the
   // view registration takes out the heading error the turn leaves.

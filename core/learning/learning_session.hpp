@@ -25,11 +25,12 @@ namespace autocolor::learning {
 
 // Where a session begins. Table I's robot stands at the paper's known start pose: no uncertainty, the start scan
 // takes the structure as placed. A daemon relearning a light starts wherever its filter believes it stands,
-// some centimetres off: with that spread the scan registers and erodes its regions as a planned look does (taken
-// as exact, a white pole's region a few pixels beside the pole taught white the wall behind it).
+// some centimetres off: with that spread white's scan registers and erodes its regions as a planned look does
+// (taken as exact, a white pole's region a few pixels beside the pole taught white the wall behind it).
 struct SessionStart {
   SessionStart(const world::Pose2D& known) : pose(known) {}  // NOLINT(google-explicit-constructor): the paper's case
   SessionStart(const world::Pose2D& believed, const PoseUncertainty& spread) : pose(believed), uncertainty(spread) {}
+  bool known_exactly() const { return uncertainty.position_mm == 0 && uncertainty.heading_rad == 0; }
   world::Pose2D pose;
   PoseUncertainty uncertainty;  // zero: known exactly
 };

@@ -168,7 +168,7 @@ class RobotLoop::Run final : public LearningObserver {
     ++sessions_;
     learning_steps_done_ = 0;
     learning_origin_ = "learning its colors (" + plan.method + ")";
-    const bool known = start.uncertainty.position_mm == 0 && start.uncertainty.heading_rad == 0;
+    const bool known = start.known_exactly();
     const std::string where =
         format("(%.0f, %.0f, %.0f°)", start.pose.x, start.pose.y, world::rad_to_deg(start.pose.theta)) +
         (known ? "" : format(", sd %.0f mm, %.1f°", start.uncertainty.position_mm,
