@@ -38,6 +38,7 @@ std::string ExtractionOptions::validation_error() const {
   if (!(uncertainty_sigmas >= 0)) return "uncertainty_sigmas must be >= 0";
   if (anchor_search_px < 0 || min_anchor_pixels < 1) return "anchor_search_px must be >= 0 and min_anchor_pixels >= 1";
   if (!(min_anchor_scale > 0 && min_anchor_scale <= 1 && max_anchor_scale >= 1)) return "anchor scales must satisfy 0 < min <= 1 <= max";
+  if (!(own_blob_scale_sigmas >= 0 && min_own_blob_scale_error >= 0)) return "own_blob_scale_sigmas and min_own_blob_scale_error must be >= 0";
   if (min_pixels < 2) return "min_pixels must be >= 2 (a model needs two samples)";
   if (!(max_occluded_share >= 0 && max_occluded_share <= 1)) return "max_occluded_share must be in [0, 1]";
   if (!(max_chroma_sd > 0 && outlier_sds > 0)) return "max_chroma_sd and outlier_sds must be > 0";
@@ -101,26 +102,35 @@ std::vector<Surface> surfaces_of_color(const world::FieldStructure& field, Field
   return surfaces;
 }
 
+// The region's pixel of median depth (an object part's, a surface's middle), or none for an empty region.
+std::optional<cv::Point> median_depth_pixel(const Context& context, const cv::Mat1b& region) {
+  std::vector<std::pair<float, cv::Point>> depths;
+  for (int v = 0; v < region.rows; ++v)
+    for (int u = 0; u < region.cols; ++u)
+      if (region(v, u)) depths.push_back({context.predicted.depth_mm(v, u), {u, v}});
+  if (depths.empty()) return std::nullopt;
+  const auto middle = depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2);
+  std::nth_element(depths.begin(), middle, depths.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  return middle->second;
+}
+
 // The field points where pose error moves the region most: its pixels of least and greatest column and row
 // (scale errors move edges most) and its pixel of median depth. None for an empty region.
 std::vector<Eigen::Vector3d> probe_points(const Context& context, const cv::Mat1b& region) {
-  std::vector<std::pair<float, cv::Point>> depths;
+  const std::optional<cv::Point> middle = median_depth_pixel(context, region);
+  if (!middle) return {};
   cv::Point left(region.cols, 0), right(-1, 0), top(0, region.rows), bottom(0, -1);
   for (int v = 0; v < region.rows; ++v)
     for (int u = 0; u < region.cols; ++u) {
       if (!region(v, u)) continue;
-      depths.push_back({context.predicted.depth_mm(v, u), {u, v}});
       if (u < left.x) left = {u, v};
       if (u > right.x) right = {u, v};
       if (v < top.y) top = {u, v};
       if (v > bottom.y) bottom = {u, v};
     }
-  if (depths.empty()) return {};
-  const auto middle = depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2);
-  std::nth_element(depths.begin(), middle, depths.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Eigen::Vector3d> points;
-  for (const cv::Point& pixel : {middle->second, left, right, top, bottom})
+  for (const cv::Point& pixel : {*middle, left, right, top, bottom})
     points.push_back(context.camera.position + context.predicted.depth_mm(pixel.y, pixel.x) *
                                                    world::pixel_ray(context.intrinsics, context.camera, pixel.x + 0.5, pixel.y + 0.5));
   return points;
@@ -152,7 +162,7 @@ cv::Point2d pixel_shift(const Context& context, const std::vector<Eigen::Vector3
 }
 
 internal::AnchorOptions anchor_options(const ExtractionOptions& options) {
-  return {options.anchor_search_px, options.min_anchor_pixels, options.min_anchor_scale, options.max_anchor_scale};
+  return {options.anchor_search_px, options.min_anchor_pixels, options.min_anchor_scale, options.max_anchor_scale, std::nullopt};
 }
 
 struct AnchorSearch {
@@ -196,12 +206,19 @@ cv::Mat1b not_other_known_colors(const Context& context) {
 }
 
 // Registers an object part's predicted region by the part's own blob in the frame (internal/chroma_blob.hpp).
+// The blob grows onto whatever of its chroma touches it, so its size is held to what the pose's position
+// error can change: the part's apparent size goes as 1 / depth.
 std::optional<internal::Registration> register_by_own_blob(const Context& context, const Surface& surface,
                                                            const cv::Mat1b& region, const cv::Mat1b& allowed) {
   if (!context.options.own_blob_registration || surface.kind != SurfaceKind::ObjectPart) return std::nullopt;
   const std::optional<cv::Mat1b> blob = internal::chroma_blob(context.frame, region, allowed, {});
-  if (!blob) return std::nullopt;
-  return internal::register_by_anchor(region, *blob, anchor_options(context.options));
+  const std::optional<cv::Point> middle = median_depth_pixel(context, region);
+  if (!blob || !middle) return std::nullopt;
+  const double depth = context.predicted.depth_mm(middle->y, middle->x);
+  const double reach = context.options.own_blob_scale_sigmas * context.view.uncertainty.position_mm;
+  internal::AnchorOptions options = anchor_options(context.options);
+  options.max_scale_error = std::max(context.options.min_own_blob_scale_error, reach / std::max(depth - reach, 1.0));
+  return internal::register_by_anchor(region, *blob, options);
 }
 
 // The shift aligning the predicted known-color surfaces near `region` with the frame's classification, when

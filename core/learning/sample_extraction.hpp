@@ -55,6 +55,9 @@ struct ExtractionOptions {
   // With no known band beside it, an object part is registered by its own blob (the pixels whose chroma points
   // the way its predicted core's does) before the known colors around it are tried.
   bool own_blob_registration = true;
+  // ...whose size may differ from the prediction's by what this many sigmas of position error along the sight
+  // line make of it, and at least this share (the edges of a far goal 14 px high are a pixel or two off).
+  double own_blob_scale_sigmas = 3, min_own_blob_scale_error = 0.1;
   double min_anchor_scale = 0.6, max_anchor_scale = 1.6;  // observed / predicted size of the anchor blob
   std::size_t min_pixels = 30;     // fewer samples than this: TooFewPixels
   double max_occluded_share = 0.35;  // of an object part's own silhouette hidden by others: Occluded

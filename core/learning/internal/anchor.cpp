@@ -18,14 +18,19 @@ Extent extent(int begin, int length, int image_length) {
   return {static_cast<double>(begin), static_cast<double>(begin + length), begin > 0, begin + length < image_length};
 }
 
-std::optional<AxisAlignment> align(const Extent& predicted, const Extent& observed, double min_scale,
-                                   double max_scale) {
+std::optional<AxisAlignment> align(const Extent& predicted, const Extent& observed, const AnchorOptions& options) {
   const bool low = predicted.low_is_edge && observed.low_is_edge, high = predicted.high_is_edge && observed.high_is_edge;
   AxisAlignment alignment;
   if (low && high) {
-    alignment.scale = (observed.high - observed.low) / (predicted.high - predicted.low);
-    if (alignment.scale < min_scale || alignment.scale > max_scale) return std::nullopt;
-    alignment.offset = observed.low - alignment.scale * predicted.low;
+    const double scale = (observed.high - observed.low) / (predicted.high - predicted.low);
+    if (options.max_scale_error && std::abs(scale - 1) > *options.max_scale_error) {
+      const double low_shift = observed.low - predicted.low, high_shift = observed.high - predicted.high;
+      alignment.offset = std::abs(low_shift) <= std::abs(high_shift) ? low_shift : high_shift;
+      return alignment;
+    }
+    if (scale < options.min_scale || scale > options.max_scale) return std::nullopt;
+    alignment.scale = scale;
+    alignment.offset = observed.low - scale * predicted.low;
   } else if (low) {
     alignment.offset = observed.low - predicted.low;
   } else if (high) {
@@ -66,9 +71,9 @@ std::optional<Registration> register_by_anchor(const cv::Mat1b& predicted, const
   const cv::Rect observed_box(stats(best, cv::CC_STAT_LEFT), stats(best, cv::CC_STAT_TOP),
                               stats(best, cv::CC_STAT_WIDTH), stats(best, cv::CC_STAT_HEIGHT));
   const auto x = align(extent(predicted_box.x, predicted_box.width, predicted.cols),
-                       extent(observed_box.x, observed_box.width, observed.cols), options.min_scale, options.max_scale);
+                       extent(observed_box.x, observed_box.width, observed.cols), options);
   const auto y = align(extent(predicted_box.y, predicted_box.height, predicted.rows),
-                       extent(observed_box.y, observed_box.height, observed.rows), options.min_scale, options.max_scale);
+                       extent(observed_box.y, observed_box.height, observed.rows), options);
   if (!x || !y) return std::nullopt;
   return Registration{*x, *y};
 }
