@@ -16,13 +16,17 @@ cv::Mat1b mask_of(std::initializer_list<cv::Rect> boxes) {
 const cv::Rect kPredicted{50, 60, 40, 20};
 const cv::Rect kSeen = kPredicted + cv::Point(3, -2);
 
-TEST(RegisterByAnchor, ABlobOfThePredictedSizeShiftsTheRegionByItsOffset) {
-  const auto registration = register_by_anchor(mask_of({kPredicted}), mask_of({kSeen}), {});
+// The registration moves the prediction onto kSeen without scaling it.
+void expect_seen_offset(const std::optional<Registration>& registration) {
   ASSERT_TRUE(registration);
   EXPECT_DOUBLE_EQ(registration->x.scale, 1);
   EXPECT_DOUBLE_EQ(registration->y.scale, 1);
   EXPECT_DOUBLE_EQ(registration->x.offset, 3);
   EXPECT_DOUBLE_EQ(registration->y.offset, -2);
+}
+
+TEST(RegisterByAnchor, ABlobOfThePredictedSizeShiftsTheRegionByItsOffset) {
+  expect_seen_offset(register_by_anchor(mask_of({kPredicted}), mask_of({kSeen}), {}));
 }
 
 TEST(RegisterByAnchor, ABlobGrownOntoATouchingLookAlikeStretchesTheRegionUnlessThePoseBoundsItsScale) {
@@ -41,12 +45,7 @@ TEST(RegisterByAnchor, ABlobGrownOntoATouchingLookAlikeStretchesTheRegionUnlessT
   // the left edge (3 px) and the bottom edge (-2 px), the part's own offset.
   AnchorOptions bounded;
   bounded.max_scale_error = 0.1;
-  const auto registration = register_by_anchor(mask_of({kPredicted}), observed, bounded);
-  ASSERT_TRUE(registration);
-  EXPECT_DOUBLE_EQ(registration->x.scale, 1);
-  EXPECT_DOUBLE_EQ(registration->y.scale, 1);
-  EXPECT_DOUBLE_EQ(registration->x.offset, 3);
-  EXPECT_DOUBLE_EQ(registration->y.offset, -2);
+  expect_seen_offset(register_by_anchor(mask_of({kPredicted}), observed, bounded));
 }
 
 TEST(RegisterByAnchor, AScaleWithinTheBoundIsStillTaken) {
