@@ -108,6 +108,29 @@ bool carpet_below(const color::LabelImage& labels, const Region& region, int gap
   return 2 * carpet >= region.width();
 }
 
+// Whether an object of another known color stands in front of one side of a goal's region: in a column just
+// beside that side its color covers at least half the region's rows and reaches below the region's bottom, as
+// an object nearer on the carpet does (the farther of two goals side by side in view is the one hidden).
+bool hidden_at_side(const color::LabelImage& labels, const Region& region, FieldColor own) {
+  const auto other_object = [&labels, own](int v, int u) {
+    const color::Label label = labels(v, u);
+    return label < color::kFieldColorCount && label != label_of(FieldColor::Green) &&
+           label != label_of(FieldColor::White) && label != label_of(own);
+  };
+  constexpr int kReach = 2;  // pixels: an edge pixel between the two may be unlabelled
+  for (int step = 1; step <= kReach; ++step)
+    for (int u : {region.min_x - step, region.max_x + step}) {
+      if (u < 0 || u >= labels.cols) continue;
+      int covered = 0;
+      for (int v = region.min_y; v <= region.max_y; ++v) covered += other_object(v, u);
+      bool reaches_below = false;
+      for (int v = region.max_y + 1; v <= std::min(region.max_y + kReach, labels.rows - 1); ++v)
+        reaches_below = reaches_below || other_object(v, u);
+      if (2 * covered >= region.height() && reaches_below) return true;
+    }
+  return false;
+}
+
 }  // namespace
 
 ObjectRecognizer::ObjectRecognizer(world::FieldStructure structure, world::CameraIntrinsics intrinsics,
@@ -345,6 +368,7 @@ void ObjectRecognizer::find_goals(const RegionExtractor& extracted, const color:
       best.band_count = 1;
       best.clipped = clipped;
       best.cut_at_side = touches_side(region);
+      best.hidden_at_side = hidden_at_side(labels, region, color);
       best.measurement = body_range_bearing(*ranging, 0.5 * goal.depth_mm);
       best.range_sd_mm = range_error_per_pixel(intrinsics_, ranging->distance_mm, goal.height_mm);
       const double fill_fit = std::min(1.0, fill_ratio(region) / kRectangleFill);

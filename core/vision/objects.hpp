@@ -48,6 +48,9 @@ struct Detection {
   // Touches the left or right border: its centre may be out of view, so its bearing is that of the visible part
   // (goals 0.7–2.5 m away cut at the side: 8.3° off on average, up to 26°, against 1.5° in full view).
   bool cut_at_side = false;
+  // A goal with a nearer object of another known color in front of one side (heldout-7's yellow goal before the
+  // blue one: the blue goal's bearing 16° off): its centre may be hidden, its bearing the visible part's as well.
+  bool hidden_at_side = false;
 
   std::span<const ColorCoverage> coverage() const { return {bands.data(), static_cast<std::size_t>(band_count)}; }
 };

@@ -16,7 +16,8 @@ vision::Detection detection_of(int object, double confidence, bool cut_at_side) 
 }
 
 // Landmarks become observations with their known positions; the ball does not, nor a detection too unsure or
-// cut at the image's side (its bearing is the visible part's, not the landmark's centre).
+// cut at the image's side or hidden there by a nearer object (its bearing is the visible part's, not the
+// landmark's centre).
 TEST(LandmarkObservations, KeepOnlyLandmarksSeenWholeEnoughAndSureEnough) {
   world::FieldStructure field;
   field.objects.resize(3);
@@ -35,6 +36,10 @@ TEST(LandmarkObservations, KeepOnlyLandmarksSeenWholeEnoughAndSureEnough) {
   EXPECT_DOUBLE_EQ(observations[0].range_mm, 1500);
   EXPECT_DOUBLE_EQ(observations[0].bearing_rad, 0.2);
   objects.detections[1].cut_at_side = false;
+  objects.detections[1].hidden_at_side = true;
+  landmark_observations(objects, field, observations);
+  EXPECT_EQ(observations.size(), 1u);
+  objects.detections[1].hidden_at_side = false;
   landmark_observations(objects, field, observations);
   EXPECT_EQ(observations.size(), 2u);
 }

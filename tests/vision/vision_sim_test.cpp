@@ -8,9 +8,11 @@
 #include <numbers>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 
 #include "core/vision/object_ranging.hpp"
 #include "core/vision/pipeline.hpp"
@@ -167,5 +169,76 @@ TEST(VisionOnSimulatorFrames, MarksGoalsCutAtTheSideWhoseBearingIsTheVisiblePart
   EXPECT_LE(mean(whole_error_deg), 2.5);
 }
 
+
+// Heldout-7's two goals stand side by side in one corner, the yellow one nearer the field: from most of the
+// field the yellow goal hides a side of the blue one. The recognizer marks the blue goal hidden at the side when
+// the simulator's ground truth says so (its visible pixels end short of where they end with the yellow goal
+// taken away), and never the yellow goal in front; a hidden goal's bearing (the visible part's centroid) is
+// off its centre, which is why localization does not use it (a learning session's heading went 4° to 12° off in
+// that corner while it did).
+TEST(VisionOnSimulatorFrames, MarksAGoalANearerGoalHidesAtTheSideWhoseBearingIsTheVisiblePartsOnly) {
+  const scenario::Scenario scenario = scenario::load_scenario(std::string(AUTOCOLOR_SCENARIO_DIR) + "/heldout-7.json");
+  const auto index_of = [](const scenario::Scenario& scene, std::string_view id) {
+    for (std::size_t i = 0; i < scene.field.objects.size(); ++i)
+      if (scene.field.objects[i].id == id) return i;
+    ADD_FAILURE() << id << " is not in the scenario";
+    return std::size_t{0};
+  };
+  const std::size_t yellow_goal = index_of(scenario, "goal-yellow"), blue_goal = index_of(scenario, "goal-blue");
+  scenario::Scenario blue_alone = scenario;
+  blue_alone.field.objects.erase(blue_alone.field.objects.begin() + static_cast<std::ptrdiff_t>(yellow_goal));
+  const auto blue_id = [&](const scenario::Scenario& scene) {
+    return static_cast<std::uint8_t>(sim::kFirstObjectId + index_of(scene, "goal-blue"));
+  };
+
+  const color::ColorMap map = test::train_baseline_map(scenario, 30, 1);
+  sim::FrameSimulator simulator(scenario), alone_simulator(blue_alone);
+  VisionPipeline pipeline(scenario.field, simulator.intrinsics());
+  const Eigen::Vector2d between =
+      0.5 * (scenario.field.objects[yellow_goal].position + scenario.field.objects[blue_goal].position);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> range(900, 2600), direction(-1.6, -0.2), pan(-0.3, 0.3);
+  std::vector<double> hidden_error_deg, whole_error_deg;
+  int blue_agrees = 0, blue_seen = 0, yellow_marked = 0;
+  sim::SimulatedFrame frame, alone;
+  for (int i = 0; i < 120; ++i) {
+    const double angle = direction(rng);
+    const Eigen::Vector2d at = between + range(rng) * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    const world::Pose2D pose{at.x(), at.y(), std::atan2(between.y() - at.y(), between.x() - at.x())};
+    const world::HeadAngles head{pan(rng), -0.1};
+    const world::CameraPose camera = world::camera_pose(pose, head);
+    simulator.render(camera, scenario.lighting.at(0.0), rng, frame);
+    alone_simulator.render(camera, scenario.lighting.at(0.0), rng, alone);
+    const cv::Rect visible = cv::boundingRect(frame.object_ids == blue_id(scenario));
+    const cv::Rect whole = cv::boundingRect(alone.object_ids == blue_id(blue_alone));
+    const bool truly_hidden = visible.x > whole.x + 1 || visible.br().x < whole.br().x - 1;
+    for (const Detection& detection : pipeline.process(frame.image, map, head).detections) {
+      const std::size_t index = static_cast<std::size_t>(detection.object_index);
+      if ((index != yellow_goal && index != blue_goal) || detection.cut_at_side) continue;
+      if (index == yellow_goal) {
+        yellow_marked += detection.hidden_at_side;
+      } else {
+        ++blue_seen;
+        blue_agrees += detection.hidden_at_side == truly_hidden;
+      }
+      const double error = world::rad_to_deg(std::abs(world::normalize_angle(
+          detection.measurement.bearing - world::range_bearing(pose, scenario.field.objects[index].position).bearing)));
+      (detection.hidden_at_side ? hidden_error_deg : whole_error_deg).push_back(error);
+    }
+  }
+  std::printf("blue goal marked as the truth says in %d of %d views, yellow marked %d; hidden %zu, |bearing err| mean "
+              "%.2f max %.2f deg; whole %zu, mean %.2f max %.2f deg\n",
+              blue_agrees, blue_seen, yellow_marked, hidden_error_deg.size(), mean(hidden_error_deg),
+              percentile(hidden_error_deg, 1.0), whole_error_deg.size(), mean(whole_error_deg),
+              percentile(whole_error_deg, 1.0));
+  // Measured (seed 5): 74 of 75 blue views as the truth says, the yellow goal never; hidden 57, bearing off by
+  // 7.9° on average (up to 17.8°), whole 24, 1.6°.
+  ASSERT_GE(hidden_error_deg.size(), 20u);
+  ASSERT_GE(whole_error_deg.size(), 10u);
+  EXPECT_GE(blue_agrees, 0.95 * blue_seen);
+  EXPECT_EQ(yellow_marked, 0);
+  EXPECT_GT(mean(hidden_error_deg), 5.0);
+  EXPECT_LE(mean(whole_error_deg), 2.5);
+}
 }  // namespace
 }  // namespace autocolor::vision
