@@ -15,6 +15,7 @@ std::string SessionOptions::validation_error() const {
   if (max_settle_frames < 0 || !(settled_head_rad > 0)) return "max_settle_frames must be >= 0, settled_head_rad > 0";
   if (!(max_walk_s > 0)) return "max_walk_s must be > 0";
   if (trusted_scanned_white_samples < 1) return "trusted_scanned_white_samples must be >= 1";
+  if (!(turned_position_sd_mm >= 0)) return "turned_position_sd_mm must be >= 0";
   if (line_scan_headings < 0 || max_relooks < 0) return "line_scan_headings and max_relooks must be >= 0";
   if (std::string error = extraction.validation_error(); !error.empty()) return "extraction: " + error;
   if (std::string error = fit.map.validation_error(); !error.empty()) return "fit.map: " + error;
@@ -167,9 +168,14 @@ class Session {
                                    options_.scan_tilts_rad, options_.extraction.margin_px, options_.line_scan_headings);
       if (heading) {
         walk_to({start_.pose.x, start_.pose.y, *heading});
-        pan_scan(color, outcome, samples, std::nullopt);
-        outcome.believed_pose = tracker_.pose();
-        outcome.uncertainty = tracker_.uncertainty();
+        // The turn kept the position; the tracker, with only the carpet to see, spread it as after a walk (72 mm
+        // after heldout-6's 187° turn, which moved the body 4 mm): a margin that left no line to sample.
+        const SessionStart turned(
+            {start_.pose.x, start_.pose.y, tracker_.pose().theta},
+            {std::max(start_.uncertainty.position_mm, options_.turned_position_sd_mm), tracker_.uncertainty().heading_rad});
+        pan_scan(color, outcome, samples, turned);
+        outcome.believed_pose = turned.pose;
+        outcome.uncertainty = turned.uncertainty;
       }
     }
     if (color == FieldColor::White) {

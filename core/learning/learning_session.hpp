@@ -88,6 +88,9 @@ struct SessionOptions {
   // A start scan that gives too few white samples to learn white turns the body in place to the best of this many
   // evenly spaced headings (by the lines the structure predicts the scan sees there) and scans again; 0 or 1: no turn.
   int line_scan_headings = 8;
+  // That scan takes the position as the start's, this sure (a turn in place shuffles the feet a few mm), and the
+  // tracker's heading with its spread (the view registration takes out the heading error).
+  double turned_position_sd_mm = 20;
   world::HeadAngles walking_head{0.0, -0.1};
   std::size_t max_illumination_histograms = 50;  // a uniform sample of all the session's frames
   world::HeadGeometry head_geometry;

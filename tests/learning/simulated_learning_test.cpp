@@ -259,6 +259,39 @@ TEST(SimulatedLearning, AStartThatSeesNoLineTurnsInPlaceAndLearnsWhite) {
 // Taken as exact, the start scan's white regions lie beside the poles and lines, on the wall and floor behind,
 // and white then claims the yellow goal too. With the filter's spread the scan registers its view and finds the
 // lines by the carpet around them.
+TEST(SimulatedLearning, ATurnInPlaceKeepsThePositionsCertaintyForTheLineScan) {
+  // heldout-6's start 4 faces the wall of goals 0.4 m away: it turns 187° for the lines, which moves the body
+  // 4 mm and leaves the heading 8.6° off. The tracker, seeing only the carpet, spreads the position to 72 mm
+  // meanwhile; with that spread every line is too thin for its margin or lies beyond the margin's limit.
+  const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-6.json");
+  sim::SimulatedRobotOptions robot_options;
+  robot_options.start_pose_index = 4;
+  robot_options.seed = 1014;
+  const world::Pose2D start = scene.start_poses.at(robot_options.start_pose_index);
+  auto white_scan = [&](double turned_position_sd_mm) {
+    sim::SimulatedRobot robot(scene, robot_options);
+    std::mt19937_64 rng(3), filter_rng(4);
+    KnownColorTracker tracker(robot, scene.field, filter_rng);
+    SessionOptions options;
+    options.turned_position_sd_mm = turned_position_sd_mm;
+    return run_learning_session(robot, scene.field, start, {}, tracker, options, rng);
+  };
+  EXPECT_FALSE(white_scan(72).steps.at(1).learned);
+  const SessionResult session = white_scan(SessionOptions{}.turned_position_sd_mm);
+  const StepOutcome& white = session.steps.at(1);
+  ASSERT_TRUE(white.learned) << white.message;
+  EXPECT_GT(std::abs(world::normalize_angle(white.believed_pose.theta - start.theta)), world::deg_to_rad(90));
+
+  const std::vector<color::LabelledFrame> frames = ground_truth_frames(scene, 20, 98);
+  const std::vector<std::string> names(color::kFieldColorNames.begin(), color::kFieldColorNames.end());
+  const color::LabelScore white_score =
+      color::evaluate_segmentation(*session.colors.map(), frames, names).per_label[color::label_of(FieldColor::White)];
+  std::cout << white.samples << " white samples; recall " << white_score.recall() << ", precision "
+            << white_score.precision() << "\n";
+  EXPECT_GE(white_score.recall(), 0.9);
+  EXPECT_GE(white_score.precision(), 0.9);
+}
+
 TEST(SimulatedLearning, AStartKnownOnlyByBeliefScansWhiteWithItsSpread) {
   scenario::Scenario scene = default_scenario();
   scene.lighting = scenario::LightingSchedule::constant({1000, 2800});
