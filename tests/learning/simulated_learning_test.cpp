@@ -61,6 +61,17 @@ std::vector<color::LabelledFrame> ground_truth_frames(const scenario::Scenario& 
   return frames;
 }
 
+// A session of the start scans alone (green, white, the turn for white when the scan finds too little) by a
+// robot at its start pose, which it knows exactly.
+SessionResult start_scans(const scenario::Scenario& scene, const sim::SimulatedRobotOptions& robot_options,
+                          const SessionOptions& options) {
+  sim::SimulatedRobot robot(scene, robot_options);
+  std::mt19937_64 rng(3), filter_rng(4);
+  KnownColorTracker tracker(robot, scene.field, filter_rng);
+  return run_learning_session(robot, scene.field, scene.start_poses.at(robot_options.start_pose_index), {}, tracker,
+                              options, rng);
+}
+
 TEST(SimulatedLearning, ProjectionMatchesTheSimulatorsGroundTruth) {
   // Both cast pixel-centre rays through the same camera model against the same solids; they differ only at
   // silhouette edges (single precision in the simulator) and where a line meets the carpet's edge.
@@ -228,12 +239,9 @@ TEST(SimulatedLearning, AStartThatSeesNoLineTurnsInPlaceAndLearnsWhite) {
   const world::Pose2D start = scene.start_poses.at(robot_options.start_pose_index);
   ASSERT_EQ(scanned_line_pixels(scene.field, start, SessionOptions{}), 0);
   auto white_scan = [&](int line_scan_headings) {
-    sim::SimulatedRobot robot(scene, robot_options);
-    std::mt19937_64 rng(3), filter_rng(4);
-    KnownColorTracker tracker(robot, scene.field, filter_rng);
     SessionOptions options;
     options.line_scan_headings = line_scan_headings;
-    const SessionResult result = run_learning_session(robot, scene.field, start, {}, tracker, options, rng);
+    const SessionResult result = start_scans(scene, robot_options, options);
     return std::pair{result.steps.at(1), result};
   };
   EXPECT_FALSE(white_scan(0).first.learned);
@@ -269,12 +277,9 @@ TEST(SimulatedLearning, ATurnInPlaceKeepsThePositionsCertaintyForTheLineScan) {
   robot_options.seed = 1014;
   const world::Pose2D start = scene.start_poses.at(robot_options.start_pose_index);
   auto white_scan = [&](double turned_position_sd_mm) {
-    sim::SimulatedRobot robot(scene, robot_options);
-    std::mt19937_64 rng(3), filter_rng(4);
-    KnownColorTracker tracker(robot, scene.field, filter_rng);
     SessionOptions options;
     options.turned_position_sd_mm = turned_position_sd_mm;
-    return run_learning_session(robot, scene.field, start, {}, tracker, options, rng);
+    return start_scans(scene, robot_options, options);
   };
   EXPECT_FALSE(white_scan(72).steps.at(1).learned);
   const SessionResult session = white_scan(SessionOptions{}.turned_position_sd_mm);
