@@ -212,8 +212,9 @@ std::optional<internal::Registration> register_by_own_blob(const Context& contex
                                                            const cv::Mat1b& region, const cv::Mat1b& allowed) {
   if (!context.options.own_blob_registration || surface.kind != SurfaceKind::ObjectPart) return std::nullopt;
   const std::optional<cv::Mat1b> blob = internal::chroma_blob(context.frame, region, allowed, {});
+  if (!blob) return std::nullopt;
   const std::optional<cv::Point> middle = median_depth_pixel(context, region);
-  if (!blob || !middle) return std::nullopt;
+  if (!middle) return std::nullopt;
   const double depth = context.predicted.depth_mm(middle->y, middle->x);
   const double reach = context.options.own_blob_scale_sigmas * context.view.uncertainty.position_mm;
   internal::AnchorOptions options = anchor_options(context.options);
