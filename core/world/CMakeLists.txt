@@ -1,3 +1,3 @@
 autocolor_library(world
-  SOURCES field.cpp camera.cpp
+  SOURCES field.cpp camera.cpp obstacles.cpp route.cpp
   PUBLIC autocolor::color Eigen3::Eigen)

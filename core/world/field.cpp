@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/world/segment.hpp"
+
 namespace autocolor::world {
 
 bool FieldObject::has_color(FieldColor color) const {
@@ -25,10 +27,7 @@ std::vector<const FieldObject*> FieldStructure::objects_with_color(FieldColor co
 
 namespace {
 double distance_to_segment(const Eigen::Vector2d& point, const LineSegment& segment) {
-  const Eigen::Vector2d along = segment.to - segment.from;
-  const double length_squared = along.squaredNorm();
-  const double t = length_squared > 0 ? std::clamp((point - segment.from).dot(along) / length_squared, 0.0, 1.0) : 0.0;
-  return (segment.from + t * along - point).norm();
+  return world::distance_to_segment(point, segment.from, segment.to);
 }
 }  // namespace
 

@@ -1,0 +1,54 @@
+#pragma once
+// The robot's way around the field's obstacles. A walk is a straight line; where it would pass an obstacle nearer
+// than the body's clearance, the robot goes by way of points around the obstacles instead. The way is the
+// shortest over the visibility graph of the corners of polygons grown around each footprint (Dijkstra): exact
+// for those polygons, a little longer than the shortest way past the rounded clearance zones.
+//
+// - A corner off the carpet or within the clearance of another obstacle is no waypoint.
+// - An end of the way may stand nearer an obstacle than the clearance (a look can stand closer than a walk
+//   passes): the legs from it need only keep the distance it already has.
+// - When no way exists (an end is walled in), the way is the straight line.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/world/field.hpp"
+#include "core/world/obstacles.hpp"
+
+namespace autocolor::world {
+
+struct RouteOptions {
+  // Between the body's centre and an obstacle while walking: the ERS-7's half width (90 mm) and its head and
+  // legs when turning, plus the pose error of a walk.
+  double clearance_mm = 250;
+  double corner_slack_mm = 20;  // the polygons' sides lie this much beyond the clearance
+  double carpet_margin_mm = 150;  // waypoints keep this far inside the carpet's edge
+
+  std::string validation_error() const;  // empty when valid
+};
+
+class Router {
+ public:
+  // Throws std::invalid_argument for invalid options.
+  explicit Router(const FieldStructure& field, const RouteOptions& options = {});
+
+  // The waypoints after `from`, the last one `to`.
+  std::vector<Eigen::Vector2d> waypoints(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const;
+  // Whether the straight walk a-b keeps the clearance from every obstacle, or where an end stands nearer one,
+  // that end's distance.
+  bool clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  const std::vector<Footprint>& footprints() const { return footprints_; }
+
+ private:
+  RouteOptions options_;
+  std::vector<Footprint> footprints_;
+  std::vector<Eigen::Vector2d> corners_;  // the waypoints there can be
+  std::vector<std::vector<char>> corners_see_;  // corners_see_[i][j]: the walk between corners i and j is clear
+};
+
+// A route's length (mm) from `from` through `waypoints`.
+double route_length(const Eigen::Vector2d& from, const std::vector<Eigen::Vector2d>& waypoints);
+
+}  // namespace autocolor::world
