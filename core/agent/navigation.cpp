@@ -33,6 +33,7 @@ std::string NavigationOptions::validation_error() const {
   if (!(replan_period_s > 0)) return "replan_period_s must be > 0";
   if (!(arrival_distance_mm > 0) || !(arrival_angle_rad > 0)) return "arrival tolerances must be > 0";
   if (!(max_walk_s > 0)) return "max_walk_s must be > 0";
+  if (const std::string error = route.validation_error(); !error.empty()) return "route: " + error;
   return {};
 }
 
@@ -41,6 +42,7 @@ WalkResult walk_to(LocalizingRobot& robot, const world::Pose2D& target, const co
   if (const std::string error = options.validation_error(); !error.empty())
     throw std::invalid_argument("NavigationOptions: " + error);
   Robot& legs = robot.robot();
+  const world::Router router(robot.structure(), options.route);
   WalkResult result;
   result.started_s = legs.now();
   double planned_s = -std::numeric_limits<double>::infinity();
@@ -63,7 +65,7 @@ WalkResult walk_to(LocalizingRobot& robot, const world::Pose2D& target, const co
     if (close) {
       legs.stop_walking();  // the estimate says we are there; the next frame confirms at rest
     } else if (!legs.is_walking() || now - planned_s >= options.replan_period_s) {
-      legs.walk(WalkCommand::relative(remaining));
+      legs.walk(WalkCommand::absolute(world::next_leg(router, step->estimate.mean, target), step->estimate.mean));
       planned_s = now;
       ++result.plans;
     }

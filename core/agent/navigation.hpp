@@ -1,8 +1,8 @@
 #pragma once
 // Walking to an absolute field target from the believed pose, and standing to look around, on a localizing
 // robot. The walk is a relative motion (agent::Robot walks relative to where it is), so it is re-planned from
-// the current estimate as the estimate improves on the way; the head sweeps meanwhile so landmarks keep coming
-// into view. Time is the robot's.
+// the current estimate as the estimate improves on the way, around the field's objects (world::Router); the
+// head sweeps meanwhile so landmarks keep coming into view. Time is the robot's.
 
 #include <cstddef>
 #include <functional>
@@ -13,6 +13,7 @@
 #include "core/agent/localizing_robot.hpp"
 #include "core/color/color_map.hpp"
 #include "core/world/pose.hpp"
+#include "core/world/route.hpp"
 
 namespace autocolor::agent {
 
@@ -22,6 +23,7 @@ struct NavigationOptions {
   double arrival_distance_mm = 40;  // the believed pose is this close to the target when the walk ends
   double arrival_angle_rad = world::deg_to_rad(5);
   double max_walk_s = 60;  // a walk not arrived by then is stopped where it is
+  world::RouteOptions route;
 
   std::string validation_error() const;  // empty when valid
 };

@@ -14,6 +14,8 @@ std::string SessionOptions::validation_error() const {
     return "max_corrective_walks must be >= 0, the arrival tolerances > 0";
   if (max_settle_frames < 0 || !(settled_head_rad > 0)) return "max_settle_frames must be >= 0, settled_head_rad > 0";
   if (!(max_walk_s > 0)) return "max_walk_s must be > 0";
+  if (max_route_legs < 1) return "max_route_legs must be >= 1";
+  if (std::string error = route.validation_error(); !error.empty()) return "route: " + error;
   if (trusted_scanned_white_samples < 1) return "trusted_scanned_white_samples must be >= 1";
   if (!(turned_position_sd_mm >= 0)) return "turned_position_sd_mm must be >= 0";
   if (line_scan_headings < 0 || max_relooks < 0) return "line_scan_headings and max_relooks must be >= 0";
@@ -30,6 +32,7 @@ class Session {
           std::mt19937_64& rng, const StepCallback& on_step)
       : robot_(robot),
         field_(field),
+        router_(field, options.route),
         intrinsics_(robot.describe().intrinsics),
         tracker_(tracker),
         options_(options),
@@ -196,6 +199,15 @@ class Session {
   }
 
   void walk_to(const world::Pose2D& target) {
+    for (int leg = 1; leg < options_.max_route_legs; ++leg) {
+      const world::Pose2D next = world::next_leg(router_, tracker_.pose(), target);
+      walk_leg(next);
+      if (next.x == target.x && next.y == target.y) return;
+    }
+    walk_leg(target);
+  }
+
+  void walk_leg(const world::Pose2D& target) {
     robot_.set_head(options_.walking_head);
     robot_.walk(agent::WalkCommand::absolute(target, tracker_.pose()));
     tracker_.on_walk_started();
@@ -257,6 +269,7 @@ class Session {
 
   agent::Robot& robot_;
   const world::FieldStructure& field_;
+  world::Router router_;
   const world::CameraIntrinsics intrinsics_;
   PoseTracker& tracker_;
   const SessionOptions& options_;

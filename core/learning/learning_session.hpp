@@ -20,6 +20,7 @@
 #include "core/learning/pose_tracker.hpp"
 #include "core/learning/sample_extraction.hpp"
 #include "core/world/field.hpp"
+#include "core/world/route.hpp"
 
 namespace autocolor::learning {
 
@@ -66,6 +67,10 @@ struct SessionOptions {
   int max_settle_frames = 30;           // the head reaches its target within this many frames, or looks anyway
   double settled_head_rad = 0.02;
   double max_walk_s = 90;               // a walk not done by then is stopped where it is
+  // Walks go around the field's objects by way of the router's waypoints, each leg re-routed from the belief
+  // where the last one ended; a walk takes at most this many legs before heading straight for its target.
+  world::RouteOptions route;
+  int max_route_legs = 6;
   // On arriving, before the look, the robot looks around where it stands so that the tracker corrects what the
   // walk left (a 17° heading error put a pink band's anchor beyond the anchor search): the head at each of these
   // pans, at a tilt that sees the lines and the landmarks, for a few frames each.

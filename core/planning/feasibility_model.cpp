@@ -87,6 +87,7 @@ std::string FeasibilityOptions::validation_error() const {
   if (std::string problem = smoothing.validation_error(); !problem.empty()) return problem;
   if (!(prior_success >= 0 && prior_success <= 1)) return "prior_success must lie in [0, 1]";
   if (!(prior_attempts > 0)) return "prior_attempts must be positive";
+  if (std::string problem = route.validation_error(); !problem.empty()) return "route: " + problem;
   return {};
 }
 
@@ -100,7 +101,7 @@ FeasibilityModel FeasibilityModel::build(const world::FieldStructure& field, con
                  counts->grid().cell_y_mm() != grid.cell_y_mm()))
     throw FeasibilityModelError("feasibility counts: their grid differs from the planner's grid");
 
-  FeasibilityModel model(grid);
+  FeasibilityModel model(grid, world::Router(field, options.route));
   const std::size_t slots = static_cast<std::size_t>(grid.size() * kPlannedSubsetCount * kColorCount);
   model.feasible_.assign(slots, 0);
   model.probability_.assign(slots, 0.0);
@@ -109,6 +110,7 @@ FeasibilityModel FeasibilityModel::build(const world::FieldStructure& field, con
   // Visibility does not depend on what is known; the structure rule does.
   for (int cell = 0; cell < grid.size(); ++cell) {
     const world::Pose2D centre = grid.centre(cell);
+    if (!model.router_.can_stand(centre.position())) continue;
     for (FieldColor color : kPlannedColors) {
       const std::vector<BandView> views = usable_views(field, color, centre, options.view);
       for (int subset = 0; subset < kPlannedSubsetCount; ++subset) {

@@ -9,10 +9,13 @@
 // with s̃, ã the Gaussian-smoothed success and attempt counts (cell_smoothing.hpp). Without any counts p is
 // prior_success in every geometrically feasible cell: the geometric constraints alone give usable plans.
 // The scanned colors (green, white) are taken as known: they are learned before any move.
+// A cell whose centre the body cannot stand on (inside or against one of the field's objects) is feasible for
+// nothing. The model keeps the router that says so, and that the path evaluation walks between cells by.
 
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/planning/cell_smoothing.hpp"
@@ -20,6 +23,7 @@
 #include "core/planning/learnability.hpp"
 #include "core/planning/pose_grid.hpp"
 #include "core/world/field.hpp"
+#include "core/world/route.hpp"
 
 namespace autocolor::planning {
 
@@ -59,6 +63,7 @@ struct FeasibilityOptions {
   SmoothingOptions smoothing;
   double prior_success = 0.9;  // success rate assumed where the geometric check passes and nothing was counted
   double prior_attempts = 2;   // how many counted attempts the prior weighs
+  world::RouteOptions route;
 
   std::string validation_error() const;  // empty when valid
 };
@@ -72,6 +77,7 @@ class FeasibilityModel {
                                 const std::optional<FeasibilityCounts>& counts = std::nullopt);
 
   const PoseGrid& grid() const { return grid_; }
+  const world::Router& router() const { return router_; }
   // Probability of learning `color` (one of kPlannedColors) in `cell` when `known` is known.
   double probability(int cell, FieldColor color, ColorSet known) const {
     return probability_[static_cast<std::size_t>(slot(cell, color, known))];
@@ -83,13 +89,14 @@ class FeasibilityModel {
   const std::vector<int>& feasible_cells(FieldColor color, ColorSet known) const;
 
  private:
-  FeasibilityModel(const PoseGrid& grid) : grid_(grid) {}
+  FeasibilityModel(const PoseGrid& grid, world::Router router) : grid_(grid), router_(std::move(router)) {}
   int slot(int cell, FieldColor color, ColorSet known) const {
     return (cell * kPlannedSubsetCount + planned_subset_index(known)) * static_cast<int>(kPlannedColors.size()) +
            planned_index(color);
   }
 
   PoseGrid grid_;
+  world::Router router_;
   std::vector<char> feasible_;
   std::vector<double> probability_;
   std::vector<std::vector<int>> feasible_cells_;  // per subset · colors + color

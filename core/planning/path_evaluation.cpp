@@ -19,13 +19,26 @@ double PathEvaluator::cost(const PoseError& error) const {
   return std::hypot(error.x_mm, error.y_mm) + options_.heading_weight_mm_per_rad * error.theta_rad;
 }
 
+const std::vector<Eigen::Vector2d>& PathEvaluator::waypoints(const world::Pose2D& from, const world::Pose2D& to) const {
+  const std::array<long, 4> key{std::lround(from.x), std::lround(from.y), std::lround(to.x), std::lround(to.y)};
+  auto found = routes_.find(key);
+  if (found == routes_.end())
+    found = routes_.emplace(key, feasibility_.router().waypoints(from.position(), to.position())).first;
+  return found->second;
+}
+
 PathState PathEvaluator::step(const PathState& from, const world::Pose2D& target, FieldColor color,
                               double* step_probability) const {
-  const PoseError added = motion_error_.predict(world::between(target, from.believed), from.known);
   PathState next;
   next.believed = target;
-  next.error = {std::hypot(from.error.x_mm, added.x_mm), std::hypot(from.error.y_mm, added.y_mm),
-                std::hypot(from.error.theta_rad, added.theta_rad)};
+  next.error = from.error;
+  world::Pose2D leg_start = from.believed;
+  for (const world::Pose2D& end : world::leg_ends(waypoints(from.believed, target), target)) {
+    const PoseError added = motion_error_.predict(world::between(end, leg_start), from.known);
+    next.error = {std::hypot(next.error.x_mm, added.x_mm), std::hypot(next.error.y_mm, added.y_mm),
+                  std::hypot(next.error.theta_rad, added.theta_rad)};
+    leg_start = end;
+  }
   next.known = from.known.with(color);
 
   const PoseGrid& grid = feasibility_.grid();

@@ -2,8 +2,9 @@
 // Evaluating a motion sequence (paper §V-B3): the MEM gives the error each move adds, the FM the chance of
 // learning the step's color where the robot actually ends up.
 //
-// - The move of a step is commanded from where the robot believes it is (the previous target, or the start) to
-//   the step's target; the MEM predicts its error from that move and the colors known while making it.
+// - The move of a step goes from where the robot believes it is (the previous target, or the start) to the
+//   step's target, as the legs the FM's router walks around the field's objects; the MEM predicts each leg's
+//   error from that leg and the colors known while making it, and a move's legs add up as below.
 // - Errors accumulate per axis as a root sum of squares (independent errors): E_k = sqrt(E_{k-1}² + e_k²).
 // - "The vector sum of the error and the target pose provides the actual pose": the actual pose lies within
 //   ±E_k of the target, so the step's success probability is the FM's smallest probability over the target and
@@ -12,6 +13,8 @@
 // - A path's success probability is the product of its steps'; its cost is the final error,
 //   hypot(E_x, E_y) + heading_weight · E_θ. Both only worsen as a path grows, which makes pruning exact.
 
+#include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -56,6 +59,7 @@ class PathEvaluator {
   // Keeps references: the models must outlive the evaluator.
   PathEvaluator(const FeasibilityModel& feasibility, const MotionErrorModel& motion_error, const PathOptions& options);
 
+  // Not thread-safe: the evaluation keeps the routes it has walked.
   PathState start(const world::Pose2D& start_pose) const { return {start_pose, {}, 1.0, kKnownBeforeMoving}; }
   // The state after moving from `from` to `target` and learning `color` there; `step_probability` receives the
   // step's own success probability when not null.
@@ -69,9 +73,13 @@ class PathEvaluator {
   Plan evaluate(const world::Pose2D& start_pose, const std::vector<std::pair<world::Pose2D, FieldColor>>& steps) const;
 
  private:
+  // The router's waypoints from `from` to `to`, kept by the two positions to the millimetre.
+  const std::vector<Eigen::Vector2d>& waypoints(const world::Pose2D& from, const world::Pose2D& to) const;
+
   const FeasibilityModel& feasibility_;
   const MotionErrorModel& motion_error_;
   PathOptions options_;
+  mutable std::map<std::array<long, 4>, std::vector<Eigen::Vector2d>> routes_;
 };
 
 }  // namespace autocolor::planning

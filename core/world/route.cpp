@@ -17,6 +17,7 @@ std::string RouteOptions::validation_error() const {
   if (!(clearance_mm >= 0)) return "clearance_mm must not be negative";
   if (!(corner_slack_mm > 0)) return "corner_slack_mm must be positive";
   if (!(carpet_margin_mm >= 0)) return "carpet_margin_mm must not be negative";
+  if (!(standing_clearance_mm >= 0)) return "standing_clearance_mm must not be negative";
   return {};
 }
 
@@ -44,6 +45,10 @@ bool Router::clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
     if (footprint.distance_to(a, b) < allowance) return false;
   }
   return true;
+}
+
+bool Router::can_stand(const Eigen::Vector2d& point) const {
+  return distance_to_nearest(footprints_, point) >= options_.standing_clearance_mm;
 }
 
 std::vector<Eigen::Vector2d> Router::waypoints(const Eigen::Vector2d& from, const Eigen::Vector2d& to) const {
@@ -87,6 +92,20 @@ std::vector<Eigen::Vector2d> Router::waypoints(const Eigen::Vector2d& from, cons
   for (std::size_t node = target; node != source; node = previous[node]) way.push_back(position(node));
   std::reverse(way.begin(), way.end());
   return way;
+}
+
+std::vector<Pose2D> leg_ends(const std::vector<Eigen::Vector2d>& waypoints, const Pose2D& to) {
+  std::vector<Pose2D> ends;
+  for (std::size_t leg = 0; leg + 1 < waypoints.size(); ++leg) {
+    const Eigen::Vector2d onwards = waypoints[leg + 1] - waypoints[leg];
+    ends.push_back({waypoints[leg].x(), waypoints[leg].y(), std::atan2(onwards.y(), onwards.x())});
+  }
+  ends.push_back(to);
+  return ends;
+}
+
+Pose2D next_leg(const Router& router, const Pose2D& from, const Pose2D& to) {
+  return leg_ends(router.waypoints(from.position(), to.position()), to).front();
 }
 
 double route_length(const Eigen::Vector2d& from, const std::vector<Eigen::Vector2d>& waypoints) {

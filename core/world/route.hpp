@@ -16,6 +16,7 @@
 
 #include "core/world/field.hpp"
 #include "core/world/obstacles.hpp"
+#include "core/world/pose.hpp"
 
 namespace autocolor::world {
 
@@ -25,6 +26,8 @@ struct RouteOptions {
   double clearance_mm = 250;
   double corner_slack_mm = 20;  // the polygons' sides lie this much beyond the clearance
   double carpet_margin_mm = 150;  // waypoints keep this far inside the carpet's edge
+  // Where the robot can stand at all: the body's 110 mm (the simulator's collision disc) and the gait's sway.
+  double standing_clearance_mm = 150;
 
   std::string validation_error() const;  // empty when valid
 };
@@ -39,6 +42,8 @@ class Router {
   // Whether the straight walk a-b keeps the clearance from every obstacle, or where an end stands nearer one,
   // that end's distance.
   bool clear(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // Whether the body's centre can stand at `point`: far enough from every obstacle.
+  bool can_stand(const Eigen::Vector2d& point) const;
   const std::vector<Footprint>& footprints() const { return footprints_; }
 
  private:
@@ -47,6 +52,13 @@ class Router {
   std::vector<Eigen::Vector2d> corners_;  // the waypoints there can be
   std::vector<std::vector<char>> corners_see_;  // corners_see_[i][j]: the walk between corners i and j is clear
 };
+
+// The poses the legs of a walk along `waypoints` (the router's, ending at `to`'s position) end at: each waypoint
+// facing the next one (an Aibo walks fastest forwards), then `to`.
+std::vector<Pose2D> leg_ends(const std::vector<Eigen::Vector2d>& waypoints, const Pose2D& to);
+
+// Where a walk from `from` to `to` goes next: the end of its first leg.
+Pose2D next_leg(const Router& router, const Pose2D& from, const Pose2D& to);
 
 // A route's length (mm) from `from` through `waypoints`.
 double route_length(const Eigen::Vector2d& from, const std::vector<Eigen::Vector2d>& waypoints);

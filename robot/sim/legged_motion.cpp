@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace autocolor::sim {
 
-LeggedMotion::LeggedMotion(const world::Pose2D& start, const world::HeadAngles& head, const GaitOptions& options)
-    : options_(options), true_pose_(start) {
+LeggedMotion::LeggedMotion(const world::Pose2D& start, const world::HeadAngles& head, const GaitOptions& options,
+                           std::vector<world::Footprint> obstacles)
+    : options_(options), obstacles_(std::move(obstacles)), true_pose_(start) {
   point_head(head);
   head_ = head_target_;
 }
@@ -54,7 +56,16 @@ void LeggedMotion::step(double dt_s, std::mt19937_64& rng) {
                                  measured.y * translation_scale_ + noise * distance * normal(rng),
                                  measured.theta * rotation_scale_ + drift_rad_per_mm_ * distance +
                                      noise * std::abs(measured.theta) * normal(rng)};
-      true_pose_ = world::compose(true_pose_, actual);
+      const world::Pose2D stepped = world::compose(true_pose_, actual);
+      // Into an obstacle (nearer than the body allows, and nearer than before): the body only turns.
+      const double clearance = world::distance_to_nearest(obstacles_, stepped.position());
+      if (clearance < options_.body_radius_mm &&
+          clearance < world::distance_to_nearest(obstacles_, true_pose_.position())) {
+        true_pose_.theta = stepped.theta;
+        ++blocked_steps_;
+      } else {
+        true_pose_ = stepped;
+      }
     }
   }
 

@@ -1,10 +1,14 @@
 #pragma once
 // The ERS-7's legs and neck: walks executed from the robot's own odometry with errors that grow with distance and
-// turn, the gait's shake of the camera, and head pan/tilt driven at a limited rate.
+// turn, the gait's shake of the camera, and head pan/tilt driven at a limited rate. The body cannot pass through
+// the field's objects: a step that would take it into one only turns, while the legs go on measuring the step
+// they tried, as an Aibo's do when it pushes against a goal.
 
 #include <random>
+#include <vector>
 
 #include "core/world/camera.hpp"
+#include "core/world/obstacles.hpp"
 #include "core/world/pose.hpp"
 
 namespace autocolor::sim {
@@ -27,13 +31,16 @@ struct GaitOptions {
   double jitter_noise_rad = 0.006;
   // The neck.
   double head_rate_rad_s = 3.5;
+  // The body against obstacles: a disc about the ERS-7's 180 mm wide, 320 mm long torso with its legs.
+  double body_radius_mm = 110;
   double min_pan_rad = -1.6, max_pan_rad = 1.6, min_tilt_rad = -1.3, max_tilt_rad = 0.75;
 };
 
 // Holds the true state; the odometry it reports is what the legs measured, not the truth.
 class LeggedMotion {
  public:
-  LeggedMotion(const world::Pose2D& start, const world::HeadAngles& head, const GaitOptions& options = {});
+  LeggedMotion(const world::Pose2D& start, const world::HeadAngles& head, const GaitOptions& options = {},
+               std::vector<world::Footprint> obstacles = {});
 
   // Starts walking to `relative_target` (in the robot frame now); draws this walk's errors from `rng`.
   void walk(const world::Pose2D& relative_target, std::mt19937_64& rng);
@@ -48,11 +55,14 @@ class LeggedMotion {
   const world::Pose2D& true_pose() const { return true_pose_; }
   const world::HeadAngles& head() const { return head_; }
   const world::CameraJitter& jitter() const { return jitter_; }
+  // Steps so far whose motion an obstacle stopped.
+  int blocked_steps() const { return blocked_steps_; }
   // Measured motion since the previous call, in the robot frame at that call.
   world::Pose2D take_odometry();
 
  private:
   GaitOptions options_;
+  std::vector<world::Footprint> obstacles_;
   world::Pose2D true_pose_;
   world::HeadAngles head_, head_target_;
   world::CameraJitter jitter_;
@@ -62,6 +72,7 @@ class LeggedMotion {
   world::Pose2D walked_;        // measured motion since the walk started
   world::Pose2D odometry_;      // measured motion since take_odometry
   double translation_scale_ = 1, rotation_scale_ = 1, drift_rad_per_mm_ = 0;
+  int blocked_steps_ = 0;
 };
 
 }  // namespace autocolor::sim

@@ -17,7 +17,8 @@ SimulatedRobot::SimulatedRobot(scenario::Scenario scenario, const SimulatedRobot
       frame_period_s_(options.frame_rate_hz > 0 ? 1.0 / options.frame_rate_hz
                                                 : throw std::invalid_argument("frame rate must be > 0")),
       simulator_(scenario_, options.sensor),
-      motion_(start_pose(scenario_, options.start_pose_index), options.initial_head, options.gait),
+      motion_(start_pose(scenario_, options.start_pose_index), options.initial_head, options.gait,
+              world::obstacle_footprints(scenario_.field)),
       lighting_(scenario_.lighting),
       motion_rng_(options.seed.value_or(scenario_.seed)),
       noise_rng_(options.seed.value_or(scenario_.seed) + 1) {}

@@ -54,6 +54,8 @@ class SimulatedRobot : public agent::Robot {
   const FrameTruth& truth() const { return truth_; }
   const scenario::Scenario& scenario() const { return scenario_; }
   world::Pose2D true_pose() const { return motion_.true_pose(); }
+  // Steps an obstacle stopped the body in (it walked into one of the field's objects).
+  int blocked_steps() const { return motion_.blocked_steps(); }
 
   // The light over time (robot time); the scenario's schedule until replaced.
   const scenario::LightingSchedule& lighting_schedule() const { return lighting_; }

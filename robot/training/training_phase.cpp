@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace autocolor::planner_training {
 
@@ -96,7 +97,8 @@ TrainingPhaseResult run_training_phase(const scenario::Scenario& scenario, const
   const world::FieldStructure& field = scenario.field;
   TrainingPhaseResult result{{}, planning::FeasibilityCounts(grid), 0};
   const world::Pose2D start = scenario.start_poses.at(0);
-  sim::LeggedMotion legs(start, {0, 0}, options.gait);
+  sim::LeggedMotion legs(start, {0, 0}, options.gait, world::obstacle_footprints(field));
+  const world::Router router(field, options.route);
   localization::ParticleFilterOptions filter_options;
   filter_options.particle_count = options.particles;
   localization::ParticleFilter reference(filter_options), subset_filter(filter_options);
@@ -113,6 +115,9 @@ TrainingPhaseResult run_training_phase(const scenario::Scenario& scenario, const
   const std::vector<Eigen::Vector2d> line_points = line_samples(field, options.line_point_spacing_mm);
   std::vector<Eigen::Vector2d> lines_seen;
 
+  // Each move is one leg of a walk to a random pose the body can stand at, routed around the field's objects
+  // as the session walks: the MEM learns the error of the legs the planner predicts with.
+  std::optional<world::Pose2D> destination;
   for (std::size_t move = 0; move < options.moves; ++move) {
     ColorSet known;
     for (FieldColor color : planning::kLocalizationColors)
@@ -121,7 +126,12 @@ TrainingPhaseResult run_training_phase(const scenario::Scenario& scenario, const
     const bool subset_sees_lines = known.contains(FieldColor::Green) && known.contains(FieldColor::White);
     const world::Pose2D believed_start = reference.estimate().mean;
     subset_filter.reset(believed_start, start_sd, rng);
-    const world::Pose2D target{along(rng), across(rng), heading(rng)};
+    while (!destination) {
+      const world::Pose2D drawn{along(rng), across(rng), heading(rng)};
+      if (router.can_stand(drawn.position())) destination = drawn;
+    }
+    const world::Pose2D target = world::next_leg(router, believed_start, *destination);
+    if (target.x == destination->x && target.y == destination->y) destination.reset();
     const world::Pose2D command = world::between(target, believed_start);
     legs.walk(command, rng);
     double elapsed = 0;

@@ -1,6 +1,6 @@
 #pragma once
 // The planner's training phase on the simulated ERS-7 (Algorithm 2, lines 1-3): the robot walks between random
-// target poses while two particle filters run, one given every landmark (all colors known: the reference) and
+// target poses (around the field's objects, one leg a move) while two particle filters run, one given every landmark (all colors known: the reference) and
 // one given only the landmarks whose colors are all in a random subset. Each move yields a MoveSample (the
 // commanded move, the subset, the subset filter's error against the reference at the end) and, for each planned
 // color outside the subset, one learning attempt counted in the FM's cell of the true pose.
@@ -21,6 +21,7 @@
 #include "core/localization/particle_filter.hpp"
 #include "core/planning/feasibility_model.hpp"
 #include "core/planning/motion_error_model.hpp"
+#include "core/world/route.hpp"
 #include "robot/scenario/scenario.hpp"
 #include "robot/sim/legged_motion.hpp"
 
@@ -42,6 +43,7 @@ struct TrainingPhaseOptions {
   double min_attempt_overlap = 0.5;  // intersection over union of the true and believed band boxes
   planning::ViewOptions view;
   sim::GaitOptions gait;
+  world::RouteOptions route;
 };
 
 struct TrainingPhaseResult {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -50,6 +51,28 @@ TEST(WalkTo, RePlansFromTheEstimateUntilThereWhenEachWalkFallsShort) {
   // Each plan covers half of what is left: 1616 mm → 40 mm takes at least log2(1616 / 40) ≈ 5.3 plans.
   EXPECT_GE(result.plans, 6u);
   EXPECT_THAT(legs.pose(), PoseNear(target, options.arrival_distance_mm + 10, options.arrival_angle_rad + 0.01));
+}
+
+TEST(WalkTo, GoesAroundAnObjectInTheWayKeepingTheClearance) {
+  // A 300 × 1200 mm goal across the straight line from start to target.
+  world::FieldStructure field;
+  field.objects.push_back({.id = "goal", .kind = world::ObjectKind::Goal, .position = {0, 0}, .width_mm = 1200,
+                           .depth_mm = 300, .height_mm = 300, .facing_rad = 0});
+  const world::Footprint goal = world::obstacle_footprints(field).at(0);
+  const world::Pose2D start{-1200, 100, 0}, target{1200, -100, 0};
+  ScriptedLegs legs(start);
+  LocalizingRobot robot(legs, field, quiet_filter());
+  std::mt19937_64 rng(6);
+  robot.start_at(start, rng);
+  const NavigationOptions options;
+  double nearest = std::numeric_limits<double>::infinity();
+  const WalkResult result = walk_to(robot, target, nullptr, options, rng, [&](const LocalizedFrame&) {
+    nearest = std::min(nearest, goal.distance_to(legs.pose().position()));
+  });
+  EXPECT_EQ(result.outcome, WalkOutcome::Arrived);
+  EXPECT_THAT(legs.pose(), PoseNear(target, options.arrival_distance_mm, options.arrival_angle_rad));
+  EXPECT_GE(nearest, options.route.clearance_mm - 5);  // a frame's step of 7 mm cuts a corner's chord
+  EXPECT_GE(result.plans, 3u);  // a leg to each of two corners, then the target
 }
 
 TEST(WalkTo, StopsWhenTheTimeRunsOutByTheRobotsClock) {

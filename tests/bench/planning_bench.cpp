@@ -73,6 +73,29 @@ void BM_PlanSearch648Cells(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanSearch648Cells)->Unit(benchmark::kMillisecond);
 
+// The search with every route found afresh (a new evaluator, so an empty route cache), on the walled field.
+void BM_PlanSearch648CellsWalledFreshRoutes(benchmark::State& state) {
+  const FeasibilityModel fm = FeasibilityModel::build(test::walled_default_field(), PoseGrid::over_play_area());
+  for (auto _ : state) {
+    const PathEvaluator evaluator(fm, trained(), {});
+    benchmark::DoNotOptimize(search_plan(evaluator, {-1200, -300, world::deg_to_rad(30)}));
+  }
+}
+BENCHMARK(BM_PlanSearch648CellsWalledFreshRoutes)->Unit(benchmark::kMillisecond);
+
+// One route around the wall, beside the straight check that is all a walk with nothing in its way costs.
+void BM_RouteAroundTheWall(benchmark::State& state) {
+  const world::Router router(test::walled_default_field());
+  for (auto _ : state) benchmark::DoNotOptimize(router.waypoints({-1200, -300}, {2400, 1500}));
+}
+BENCHMARK(BM_RouteAroundTheWall)->Unit(benchmark::kMicrosecond);
+
+void BM_RouteStraightCheck(benchmark::State& state) {
+  const world::Router router(test::walled_default_field());
+  for (auto _ : state) benchmark::DoNotOptimize(router.clear({-1200, -1300}, {2400, -1500}));
+}
+BENCHMARK(BM_RouteStraightCheck)->Unit(benchmark::kMicrosecond);
+
 // Baseline: the exhaustive oracle, only affordable on a 3 × 4 × 4 grid.
 void BM_PlanExhaustive48Cells(benchmark::State& state) {
   const world::FieldStructure field = test::default_field();

@@ -297,6 +297,36 @@ TEST(SimulatedLearning, ATurnInPlaceKeepsThePositionsCertaintyForTheLineScan) {
   EXPECT_GE(white_score.precision(), 0.9);
 }
 
+TEST(SimulatedLearning, WalksAroundTheWallOfGoalsAndLearnsBeyondIt) {
+  // heldout-6: both goals back to back across the field's middle. The walk from the blue goal's look to the
+  // yellow goal's, on the far side, went straight through both (the simulator let it): the tracker, seeing
+  // the goals' insides, was 274 mm and 14° off at the yellow look, and 1.2 m off at the pink one after it.
+  // Routed around the wall, the body never touches an object and every color is learned.
+  const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-6.json");
+  sim::SimulatedRobotOptions robot_options;
+  robot_options.start_pose_index = 5;
+  robot_options.seed = 1016;
+  sim::SimulatedRobot robot(scene, robot_options);
+  std::mt19937_64 rng(1016), filter_rng(1023);
+  KnownColorTracker tracker(robot, scene.field, filter_rng);
+  const std::vector<LearningStep> plan = {{{-1200, -300, world::deg_to_rad(30)}, FieldColor::Blue},
+                                          {{2400, 1500, world::deg_to_rad(-150)}, FieldColor::Yellow},
+                                          {{-2400, 900, world::deg_to_rad(-90)}, FieldColor::Pink}};
+  std::vector<double> look_errors_mm;
+  const SessionResult session = run_learning_session(
+      robot, scene.field, scene.start_poses.at(robot_options.start_pose_index), plan, tracker, SessionOptions{}, rng,
+      [&](const StepOutcome& step) {
+        if (!step.scanned)
+          look_errors_mm.push_back((step.believed_pose.position() - robot.true_pose().position()).norm());
+      });
+  EXPECT_EQ(robot.blocked_steps(), 0);
+  for (const StepOutcome& step : session.steps) EXPECT_TRUE(step.learned) << color::name_of(step.color) << ": " << step.message;
+  ASSERT_EQ(look_errors_mm.size(), 3u);
+  std::cout << "pose error at the looks: " << look_errors_mm[0] << ", " << look_errors_mm[1] << ", " << look_errors_mm[2] << " mm\n";
+  EXPECT_LT(look_errors_mm[1], 274);
+  EXPECT_LT(look_errors_mm[2], 500);
+}
+
 TEST(SimulatedLearning, AStartKnownOnlyByBeliefScansWhiteWithItsSpread) {
   scenario::Scenario scene = default_scenario();
   scene.lighting = scenario::LightingSchedule::constant({1000, 2800});

@@ -57,6 +57,33 @@ TEST(LeggedMotion, TruePoseErrorGrowsWithDistanceAndTurn) {
   EXPECT_GT(turn_heading, 0.1);  // ~8% of 2.5 rad
 }
 
+TEST(LeggedMotion, TheBodyStopsAtAGoalInTheWayWhileTheLegsMeasureTheWholeWalk) {
+  // A 300 mm deep goal across the way 600 mm ahead: its near face is at x = 450, the body's centre stops 110 short.
+  const world::Footprint goal{{600, 0}, 0, {150, 400}, 0};
+  LeggedMotion motion({}, {}, {}, {goal});
+  std::mt19937_64 rng(3);
+  motion.walk({1000, 0, 0}, rng);
+  for (double seconds = 0; motion.walking() && seconds < 60; seconds += kDt) motion.step(kDt, rng);
+  EXPECT_GT(motion.blocked_steps(), 0);
+  EXPECT_GE(goal.distance_to(motion.true_pose().position()), GaitOptions{}.body_radius_mm);
+  EXPECT_NEAR(motion.true_pose().x, 450 - GaitOptions{}.body_radius_mm, 15);  // one step's reach
+  EXPECT_THAT(motion.take_odometry(), test::PoseNear(world::Pose2D{1000, 0, 0}, 10, 0.04));
+}
+
+TEST(LeggedMotion, AnObstacleBesideTheWayDoesNotStopTheBody) {
+  LeggedMotion blocked({}, {}, {}, {world::Footprint{{500, 300}, 50, Eigen::Vector2d::Zero(), 0}});
+  LeggedMotion open({}, {});
+  std::mt19937_64 rng_a(3), rng_b(3);
+  blocked.walk({1000, 0, 0}, rng_a);
+  open.walk({1000, 0, 0}, rng_b);
+  for (double seconds = 0; open.walking() && seconds < 60; seconds += kDt) {
+    blocked.step(kDt, rng_a);
+    open.step(kDt, rng_b);
+  }
+  EXPECT_EQ(blocked.blocked_steps(), 0);
+  EXPECT_THAT(blocked.true_pose(), test::PoseNear(open.true_pose(), 1e-9, 1e-12));
+}
+
 TEST(LeggedMotion, HeadTurnsAtALimitedRateAndTheCameraShakesOnlyWhileWalking) {
   LeggedMotion motion({}, {});
   std::mt19937_64 rng(3);
