@@ -8,8 +8,8 @@
 namespace autocolor::sim {
 
 LeggedMotion::LeggedMotion(const world::Pose2D& start, const world::HeadAngles& head, const GaitOptions& options,
-                           std::vector<world::Footprint> obstacles)
-    : options_(options), obstacles_(std::move(obstacles)), true_pose_(start) {
+                           std::vector<world::Footprint> obstacles, const Eigen::Vector2d& room_half_size_mm)
+    : options_(options), obstacles_(std::move(obstacles)), room_half_size_mm_(room_half_size_mm), true_pose_(start) {
   point_head(head);
   head_ = head_target_;
 }
@@ -57,10 +57,9 @@ void LeggedMotion::step(double dt_s, std::mt19937_64& rng) {
                                  measured.theta * rotation_scale_ + drift_rad_per_mm_ * distance +
                                      noise * std::abs(measured.theta) * normal(rng)};
       const world::Pose2D stepped = world::compose(true_pose_, actual);
-      // Into an obstacle (nearer than the body allows, and nearer than before): the body only turns.
-      const double clearance = world::distance_to_nearest(obstacles_, stepped.position());
-      if (clearance < options_.body_radius_mm &&
-          clearance < world::distance_to_nearest(obstacles_, true_pose_.position())) {
+      // Into an obstacle or a wall (nearer than the body allows, and nearer than before): the body only turns.
+      const double room = clearance(stepped.position());
+      if (room < options_.body_radius_mm && room < clearance(true_pose_.position())) {
         true_pose_.theta = stepped.theta;
         ++blocked_steps_;
       } else {
@@ -79,6 +78,11 @@ void LeggedMotion::step(double dt_s, std::mt19937_64& rng) {
   } else {
     jitter_ = {};
   }
+}
+
+double LeggedMotion::clearance(const Eigen::Vector2d& point) const {
+  const Eigen::Vector2d to_walls = room_half_size_mm_ - point.cwiseAbs();
+  return std::min({world::distance_to_nearest(obstacles_, point), to_walls.x(), to_walls.y()});
 }
 
 world::Pose2D LeggedMotion::take_odometry() {

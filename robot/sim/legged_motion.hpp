@@ -1,8 +1,8 @@
 #pragma once
 // The ERS-7's legs and neck: walks executed from the robot's own odometry with errors that grow with distance and
 // turn, the gait's shake of the camera, and head pan/tilt driven at a limited rate. The body cannot pass through
-// the field's objects: a step that would take it into one only turns, while the legs go on measuring the step
-// they tried, as an Aibo's do when it pushes against a goal.
+// the field's objects or the room's walls: a step that would take it into one only turns, while the legs go on
+// measuring the step they tried, as an Aibo's do when it pushes against a goal.
 
 #include <random>
 #include <vector>
@@ -39,8 +39,10 @@ struct GaitOptions {
 // Holds the true state; the odometry it reports is what the legs measured, not the truth.
 class LeggedMotion {
  public:
+  // The room's walls stand `room_half_size_mm` from the centre along x and y.
   LeggedMotion(const world::Pose2D& start, const world::HeadAngles& head, const GaitOptions& options = {},
-               std::vector<world::Footprint> obstacles = {});
+               std::vector<world::Footprint> obstacles = {},
+               const Eigen::Vector2d& room_half_size_mm = Eigen::Vector2d::Constant(kNoWalls));
 
   // Starts walking to `relative_target` (in the robot frame now); draws this walk's errors from `rng`.
   void walk(const world::Pose2D& relative_target, std::mt19937_64& rng);
@@ -61,8 +63,13 @@ class LeggedMotion {
   world::Pose2D take_odometry();
 
  private:
+  static constexpr double kNoWalls = 1e12;
+  // How far the body's centre at `point` is from the nearest obstacle or wall.
+  double clearance(const Eigen::Vector2d& point) const;
+
   GaitOptions options_;
   std::vector<world::Footprint> obstacles_;
+  Eigen::Vector2d room_half_size_mm_;
   world::Pose2D true_pose_;
   world::HeadAngles head_, head_target_;
   world::CameraJitter jitter_;

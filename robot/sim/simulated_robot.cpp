@@ -18,7 +18,8 @@ SimulatedRobot::SimulatedRobot(scenario::Scenario scenario, const SimulatedRobot
                                                 : throw std::invalid_argument("frame rate must be > 0")),
       simulator_(scenario_, options.sensor),
       motion_(start_pose(scenario_, options.start_pose_index), options.initial_head, options.gait,
-              world::obstacle_footprints(scenario_.field)),
+              world::obstacle_footprints(scenario_.field),
+              0.5 * Eigen::Vector2d(scenario_.room.length_mm, scenario_.room.width_mm)),
       lighting_(scenario_.lighting),
       motion_rng_(options.seed.value_or(scenario_.seed)),
       noise_rng_(options.seed.value_or(scenario_.seed) + 1) {}

@@ -97,7 +97,8 @@ TrainingPhaseResult run_training_phase(const scenario::Scenario& scenario, const
   const world::FieldStructure& field = scenario.field;
   TrainingPhaseResult result{{}, planning::FeasibilityCounts(grid), 0};
   const world::Pose2D start = scenario.start_poses.at(0);
-  sim::LeggedMotion legs(start, {0, 0}, options.gait, world::obstacle_footprints(field));
+  sim::LeggedMotion legs(start, {0, 0}, options.gait, world::obstacle_footprints(field),
+                        0.5 * Eigen::Vector2d(scenario.room.length_mm, scenario.room.width_mm));
   const world::Router router(field, options.route);
   localization::ParticleFilterOptions filter_options;
   filter_options.particle_count = options.particles;

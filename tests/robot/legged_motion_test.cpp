@@ -1,6 +1,7 @@
 #include "robot/sim/legged_motion.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -68,6 +69,16 @@ TEST(LeggedMotion, TheBodyStopsAtAGoalInTheWayWhileTheLegsMeasureTheWholeWalk) {
   EXPECT_GE(goal.distance_to(motion.true_pose().position()), GaitOptions{}.body_radius_mm);
   EXPECT_NEAR(motion.true_pose().x, 450 - GaitOptions{}.body_radius_mm, 15);  // one step's reach
   EXPECT_THAT(motion.take_odometry(), test::PoseNear(world::Pose2D{1000, 0, 0}, 10, 0.04));
+}
+
+TEST(LeggedMotion, TheBodyStopsAtTheRoomsWall) {
+  LeggedMotion motion({0, 0, std::numbers::pi / 2}, {}, {}, {}, {4500, 3500});
+  std::mt19937_64 rng(4);
+  motion.walk({5000, 0, 0}, rng);
+  for (double seconds = 0; motion.walking() && seconds < 60; seconds += kDt) motion.step(kDt, rng);
+  EXPECT_GT(motion.blocked_steps(), 0);
+  EXPECT_LE(motion.true_pose().y, 3500 - GaitOptions{}.body_radius_mm + 1e-9);
+  EXPECT_GT(motion.true_pose().y, 3500 - GaitOptions{}.body_radius_mm - 15);
 }
 
 TEST(LeggedMotion, AnObstacleBesideTheWayDoesNotStopTheBody) {
