@@ -1,7 +1,8 @@
 #pragma once
 // The planner's training phase on the simulated ERS-7 (Algorithm 2, lines 1-3): the robot walks between random
-// target poses (around the field's objects, one leg a move) while two particle filters run, one given every landmark (all colors known: the reference) and
-// one given only the landmarks whose colors are all in a random subset. Each move yields a MoveSample (the
+// target poses (around the field's objects, each leg one move) while two particle filters run, one given every
+// landmark (all colors known: the reference) and one given only the landmarks whose colors are all in a random
+// subset. Each move yields a MoveSample (the
 // commanded move, the subset, the subset filter's error against the reference at the end) and, for each planned
 // color outside the subset, one learning attempt counted in the FM's cell of the true pose.
 //
