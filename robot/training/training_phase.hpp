@@ -2,9 +2,9 @@
 // The planner's training phase on the simulated ERS-7 (Algorithm 2, lines 1-3): the robot walks between random
 // target poses (around the field's objects, each leg one move) while two particle filters run, one given every
 // landmark (all colors known: the reference) and one given only the landmarks whose colors are all in a random
-// subset. Each move yields a MoveSample (the
-// commanded move, the subset, the subset filter's error against the reference at the end) and, for each planned
-// color outside the subset, one learning attempt counted in the FM's cell of the true pose.
+// subset. Each move yields a MoveSample (the commanded move, the subset, the subset filter's error against the
+// reference at the end) and, for each planned color outside the subset, one learning attempt counted in the FM's
+// cell of the true pose.
 //
 // Both filters also see the painted lines (as learning::KnownColorTracker does) when their colors are known:
 // the reference always, the subset filter when the subset holds green and white.
