@@ -49,6 +49,7 @@ class LearningPlanner {
   LearningPlanner(const world::FieldStructure& field, std::optional<PlannerModels> models);
   ~LearningPlanner();
 
+  // Not thread-safe: the path evaluation keeps the routes between positions it has walked.
   LearningPlan plan(const world::Pose2D& start) const;
   bool has_models() const { return evaluator_ != nullptr; }
   const std::string& models_origin() const { return models_origin_; }
