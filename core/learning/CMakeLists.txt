@@ -3,6 +3,7 @@ autocolor_library(learning
     structure_view.cpp
     sample_extraction.cpp
     learned_colors.cpp
+    appearance_review.cpp
     gaze.cpp
     pose_tracker.cpp
     learning_session.cpp

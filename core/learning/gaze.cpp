@@ -29,6 +29,7 @@ std::optional<Gaze> choose_gaze(const world::FieldStructure& field, const world:
   double best_score = 0;
   for (std::size_t i = 0; i < field.objects.size(); ++i) {
     const world::FieldObject& object = field.objects[i];
+    if (std::ranges::find(options.skipped_objects, static_cast<int>(i)) != options.skipped_objects.end()) continue;
     for (std::size_t b = 0; b < object.bands.size(); ++b) {
       if (object.bands[b].color != color) continue;
       // Aim from the neck at the band's middle on the object's axis.

@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "core/learning/learned_colors.hpp"
 #include "core/learning/sample_extraction.hpp"
@@ -20,6 +21,7 @@ struct GazeOptions {
   double max_pan_rad = 1.0;
   double min_tilt_rad = -1.2, max_tilt_rad = 0.7;
   int anchored_margin_px = 2;
+  std::vector<int> skipped_objects;  // indices into FieldStructure::objects whose bands are not looked at
 };
 
 struct Gaze {

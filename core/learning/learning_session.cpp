@@ -1,6 +1,12 @@
 #include "core/learning/learning_session.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <iterator>
+#include <limits>
+#include <numbers>
+#include <set>
 #include <stdexcept>
 #include <variant>
 
@@ -19,8 +25,11 @@ std::string SessionOptions::validation_error() const {
   if (trusted_scanned_white_samples < 1) return "trusted_scanned_white_samples must be >= 1";
   if (!(turned_position_sd_mm >= 0)) return "turned_position_sd_mm must be >= 0";
   if (line_scan_headings < 0 || max_relooks < 0) return "line_scan_headings and max_relooks must be >= 0";
+  if (max_repositions < 0 || !(reposition_reach_mm >= 0) || !(reposition_step_mm > 0) || reposition_turns_rad.empty())
+    return "max_repositions and reposition_reach_mm must be >= 0, reposition_step_mm > 0, reposition_turns_rad not empty";
   if (std::string error = extraction.validation_error(); !error.empty()) return "extraction: " + error;
   if (std::string error = fit.map.validation_error(); !error.empty()) return "fit.map: " + error;
+  if (std::string error = review.validation_error(); !error.empty()) return "review: " + error;
   return {};
 }
 
@@ -38,7 +47,7 @@ class Session {
         options_(options),
         rng_(rng),
         on_step_(on_step),
-        result_{LearnedColors(options.fit), {}, {}, 0, 0, {}} {}
+        result_{LearnedColors(options.fit), {}, {}, {}, 0, 0, {}} {}
 
   SessionResult run(const SessionStart& start, std::span<const LearningStep> plan) {
     const double started = robot_.now();
@@ -46,6 +55,7 @@ class Session {
     tracker_.start_at(start.pose);
     for (FieldColor color : {FieldColor::Green, FieldColor::White}) scan(color);
     for (const LearningStep& step : plan) move_and_learn(step);
+    if (options_.review.enabled) review_other_objects();
     robot_.set_head(options_.walking_head);
     result_.robot_seconds = robot_.now() - started;
     result_.believed_pose = tracker_.pose();
@@ -98,6 +108,7 @@ class Session {
   void sample_frame(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples,
                     const std::optional<SessionStart>& standing = std::nullopt) {
     const agent::CameraFrame seen = frame();
+    if (!outcome.scanned) review_learned_colors(seen);
     const BelievedView view{standing ? standing->pose : tracker_.pose(), seen.head,
                             standing ? standing->uncertainty : tracker_.uncertainty(), options_.head_geometry};
     if (!outcome.scanned && result_.colors.knows(FieldColor::White) && pools_white()) {
@@ -117,6 +128,12 @@ class Session {
     }
     ++outcome.frames_accepted;
     outcome.anchored = outcome.anchored || extraction.anchored;
+    if (!outcome.scanned) {
+      learned_from_[color::label_of(color)].insert(extraction.surface.object);
+      const Eigen::Vector2d sight =
+          view.body.position() - field_.objects.at(static_cast<std::size_t>(extraction.surface.object)).position;
+      if (!first_sight_[color::label_of(color)]) first_sight_[color::label_of(color)] = std::atan2(sight.y(), sight.x());
+    }
     samples.insert(samples.end(), extraction.samples.begin(), extraction.samples.end());
   }
 
@@ -126,6 +143,7 @@ class Session {
       outcome.learned = true;
       outcome.samples = samples.size();
       outcome.model = std::holds_alternative<color::GaussianModel>(choice.model) ? "gaussian" : "histogram";
+      if (!outcome.scanned) appearances_[color::label_of(outcome.color)] = {samples};
     }
     outcome.finished_s = robot_.now();
     result_.steps.push_back(outcome);
@@ -231,35 +249,169 @@ class Session {
   void look_around() {
     for (double pan : options_.localize_pans_rad) {
       settle_head({pan, options_.localize_tilt_rad});
-      for (int i = 0; i < options_.frames_per_localize_pan; ++i) frame();
+      for (int i = 0; i < options_.frames_per_localize_pan; ++i) review_learned_colors(frame());
     }
+  }
+
+  // A planned color's objects in view in a light its model misses: refit it on all its appearances.
+  void review_learned_colors(const agent::CameraFrame& seen) {
+    if (!options_.review.enabled || !result_.colors.map()) return;
+    const BelievedView view{tracker_.pose(), seen.head, tracker_.uncertainty(), options_.head_geometry};
+    for (std::size_t label = 0; label < appearances_.size(); ++label) {
+      std::vector<std::vector<cv::Vec3b>>& appearances = appearances_[label];
+      if (appearances.empty()) continue;
+      const FieldColor color = static_cast<FieldColor>(label);
+      for (const ExtractionResult& extraction : extract_each_surface(field_, intrinsics_, view, seen.image, color,
+                                                                     result_.colors.map(), options_.extraction)) {
+        if (appearances.size() >= static_cast<std::size_t>(options_.review.max_appearances)) break;
+        if (!extraction.ok()) continue;
+        const AppearanceCheck check =
+            check_appearance(extraction, color, *result_.colors.map(), appearances.front(), options_.review);
+        if (!check.new_appearance) continue;
+        appearances.push_back(extraction.samples);
+        result_.colors.learn(color, balanced(appearances), rng_);
+        result_.extensions.push_back({color, extraction.message + "; " + check.message, extraction.samples.size(),
+                                      robot_.now(), tracker_.pose()});
+      }
+    }
+  }
+
+  // Once the plan is done: each planned color is looked at on an object it was not learned from, from the side
+  // most unlike the one its first look saw (under a low sun the side turned away is another color), walking there
+  // unless a turn in place shows it.
+  void review_other_objects() {
+    for (std::size_t label = 0; label < appearances_.size(); ++label) {
+      if (appearances_[label].empty() || !first_sight_[label]) continue;
+      const FieldColor color = static_cast<FieldColor>(label);
+      GazeOptions others = options_.gaze;
+      others.skipped_objects.assign(learned_from_[label].begin(), learned_from_[label].end());
+      const std::optional<world::Pose2D> view = review_view(color, others, *first_sight_[label]);
+      if (!view) continue;
+      go_to(*view);
+      const std::optional<Gaze> gaze = choose_gaze(field_, intrinsics_, options_.head_geometry, tracker_.pose(),
+                                                   tracker_.uncertainty(), color, result_.colors, options_.extraction,
+                                                   others);
+      if (!gaze) continue;
+      settle_head(gaze->head);
+      for (int i = 0; i < options_.frames_per_look; ++i) review_learned_colors(frame());
+    }
+  }
+
+  // Where to look at `color` on the objects `gaze` does not skip: of the poses where the structure predicts the
+  // review's expected samples (turns in place, and around each such object at the review's ranges every 30
+  // degrees, facing it, where the body can stand), the one whose bearing from the object looked at differs most
+  // from `first_sight` (the bearing from the first look's object to the camera), the nearest of those within the
+  // review's bearing tolerance of it. Nothing when none is predicted to give enough.
+  std::optional<world::Pose2D> review_view(FieldColor color, const GazeOptions& gaze, double first_sight) const {
+    const ReviewOptions& review = options_.review;
+    const world::Pose2D here = tracker_.pose();
+    struct Candidate {
+      world::Pose2D pose;
+      double sight_change, distance_mm;
+    };
+    std::vector<Candidate> candidates;
+    const auto consider = [&](const world::Pose2D& pose) {
+      const std::optional<Gaze> seen = choose_gaze(field_, intrinsics_, options_.head_geometry, pose,
+                                                   tracker_.uncertainty(), color, result_.colors, options_.extraction, gaze);
+      if (!seen || seen->expected_samples < review.min_expected_samples) return;
+      const Eigen::Vector2d sight = pose.position() - field_.objects.at(static_cast<std::size_t>(seen->object)).position;
+      const double change = std::abs(world::normalize_angle(std::atan2(sight.y(), sight.x()) - first_sight));
+      candidates.push_back({pose, change, (pose.position() - here.position()).norm()});
+    };
+    for (int turn = 0; turn < review.closing_headings; ++turn)
+      consider({here.x, here.y, world::normalize_angle(here.theta + 2 * std::numbers::pi * turn / review.closing_headings)});
+    for (std::size_t object = 0; object < field_.objects.size(); ++object) {
+      if (std::ranges::find(gaze.skipped_objects, static_cast<int>(object)) != gaze.skipped_objects.end()) continue;
+      const Eigen::Vector2d centre = field_.objects[object].position;
+      for (double range : review.ranges_mm)
+        for (int bearing = 0; bearing < 12; ++bearing) {
+          const double angle = bearing * std::numbers::pi / 6;
+          const Eigen::Vector2d position = centre + range * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+          if (router_.can_stand(position))
+            consider({position.x(), position.y(), world::normalize_angle(angle + std::numbers::pi)});
+        }
+    }
+    if (candidates.empty()) return std::nullopt;
+    double most_change = 0;
+    for (const Candidate& candidate : candidates) most_change = std::max(most_change, candidate.sight_change);
+    const Candidate* best = nullptr;
+    for (const Candidate& candidate : candidates)
+      if (candidate.sight_change >= most_change - review.sight_tolerance_rad && (!best || candidate.distance_mm < best->distance_mm))
+        best = &candidate;
+    return best->pose;
+  }
+
+  // All appearances of a color, each at most the review's share.
+  std::vector<cv::Vec3b> balanced(const std::vector<std::vector<cv::Vec3b>>& appearances) {
+    std::vector<cv::Vec3b> samples;
+    for (const std::vector<cv::Vec3b>& appearance : appearances)
+      std::sample(appearance.begin(), appearance.end(), std::back_inserter(samples),
+                  options_.review.samples_per_appearance, rng_);
+    return samples;
+  }
+
+  // Walks to `target`, looks around, and walks again from the corrected belief while it is not there.
+  void go_to(const world::Pose2D& target) {
+    walk_to(target);
+    look_around();
+    for (int walk = 0; walk < options_.max_corrective_walks && !arrived_at(target); ++walk) {
+      walk_to(target);
+      look_around();
+    }
+  }
+
+  // Looks for `color` from where the robot stands until it has enough samples: a look whose every frame was
+  // rejected was taken from a wrong belief (a known band not where it was predicted), so it looks around once
+  // more, so the tracker corrects it, and looks again.
+  void look_for(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples) {
+    for (int look = 0; look <= options_.max_relooks && samples.size() < options_.extraction.min_pixels; ++look) {
+      if (look > 0) look_around();
+      const std::optional<Gaze> gaze = choose_gaze(field_, intrinsics_, options_.head_geometry, tracker_.pose(),
+                                                   tracker_.uncertainty(), color, result_.colors, options_.extraction,
+                                                   options_.gaze);
+      if (!gaze) {
+        outcome.rejection = Rejection::NotInView;
+        outcome.message = std::string("no ") + std::string(color::name_of(color)) + " band can be brought into view";
+        return;
+      }
+      settle_head(gaze->head);
+      for (int i = 0; i < options_.frames_per_look; ++i) sample_frame(color, outcome, samples);
+    }
+  }
+
+  // The standable pose near `target` from which the structure predicts the most samples of `color` with the
+  // tracker's present uncertainty; nothing when none is predicted to give enough.
+  std::optional<world::Pose2D> nearby_view(const world::Pose2D& target, FieldColor color) const {
+    std::optional<world::Pose2D> best;
+    double best_samples = static_cast<double>(options_.extraction.min_pixels) - 1;
+    const int steps = static_cast<int>(std::floor(options_.reposition_reach_mm / options_.reposition_step_mm));
+    for (int i = -steps; i <= steps; ++i)
+      for (int j = -steps; j <= steps; ++j) {
+        const Eigen::Vector2d position(target.x + i * options_.reposition_step_mm, target.y + j * options_.reposition_step_mm);
+        if ((position - target.position()).norm() > options_.reposition_reach_mm || !router_.can_stand(position)) continue;
+        for (double turn : options_.reposition_turns_rad) {
+          const world::Pose2D pose{position.x(), position.y(), world::normalize_angle(target.theta + turn)};
+          const std::optional<Gaze> gaze = choose_gaze(field_, intrinsics_, options_.head_geometry, pose,
+                                                       tracker_.uncertainty(), color, result_.colors,
+                                                       options_.extraction, options_.gaze);
+          if (gaze && gaze->expected_samples > best_samples) best_samples = gaze->expected_samples, best = pose;
+        }
+      }
+    return best;
   }
 
   void move_and_learn(const LearningStep& step) {
     StepOutcome outcome = begin(step.color);
     outcome.target = step.target;
-    walk_to(step.target);
-    look_around();
-    for (int walk = 0; walk < options_.max_corrective_walks && !arrived_at(step.target); ++walk) {
-      walk_to(step.target);
-      look_around();
-    }
+    go_to(step.target);
     std::vector<cv::Vec3b> samples;
     const std::size_t pooled_before = white_pool_.size();
-    for (int look = 0; look <= options_.max_relooks && samples.size() < options_.extraction.min_pixels; ++look) {
-      // A look whose every frame was rejected was taken from a wrong belief (a known band not where it was
-      // predicted): look around once more, so the tracker corrects it, and look again.
-      if (look > 0) look_around();
-      const std::optional<Gaze> gaze = choose_gaze(field_, intrinsics_, options_.head_geometry, tracker_.pose(),
-                                                   tracker_.uncertainty(), step.color, result_.colors,
-                                                   options_.extraction, options_.gaze);
-      if (!gaze) {
-        outcome.rejection = Rejection::NotInView;
-        outcome.message = std::string("no ") + std::string(color::name_of(step.color)) + " band can be brought into view";
-        break;
-      }
-      settle_head(gaze->head);
-      for (int i = 0; i < options_.frames_per_look; ++i) sample_frame(step.color, outcome, samples);
+    look_for(step.color, outcome, samples);
+    for (int move = 0; move < options_.max_repositions && samples.size() < options_.extraction.min_pixels; ++move) {
+      const std::optional<world::Pose2D> nearby = nearby_view(step.target, step.color);
+      if (!nearby) break;
+      go_to(*nearby);
+      look_for(step.color, outcome, samples);
     }
     outcome.believed_pose = tracker_.pose();
     outcome.uncertainty = tracker_.uncertainty();
@@ -278,6 +430,10 @@ class Session {
   SessionResult result_;
   SessionStart start_{world::Pose2D{}};
   std::vector<cv::Vec3b> white_pool_;
+  // Per label, the samples of each appearance of a planned color, its first look's first.
+  std::array<std::vector<std::vector<cv::Vec3b>>, color::kFieldColorCount> appearances_;
+  std::array<std::set<int>, color::kFieldColorCount> learned_from_;  // per label, the objects its looks sampled
+  std::array<std::optional<double>, color::kFieldColorCount> first_sight_;  // per label, object-to-camera bearing
   std::size_t scanned_white_samples_ = 0;
   std::size_t illumination_candidates_ = 0;  // frames offered to the illumination's sample so far
 };

@@ -15,6 +15,7 @@
 
 #include "core/agent/robot.hpp"
 #include "core/illumination/rg_histogram.hpp"
+#include "core/learning/appearance_review.hpp"
 #include "core/learning/gaze.hpp"
 #include "core/learning/learned_colors.hpp"
 #include "core/learning/pose_tracker.hpp"
@@ -59,6 +60,15 @@ struct StepOutcome {
   double started_s = 0, finished_s = 0;  // robot time
 };
 
+// A learned color seen later in a light its model missed, and refitted with those samples (appearance_review.hpp).
+struct ColorExtension {
+  FieldColor color = FieldColor::Yellow;
+  std::string message;  // the surface and the check
+  std::size_t samples = 0;
+  double at_s = 0;      // robot time
+  world::Pose2D believed_pose;
+};
+
 struct SessionOptions {
   std::vector<double> scan_pans_rad = {-1.2, -0.8, -0.4, 0.0, 0.4, 0.8, 1.2};
   std::vector<double> scan_tilts_rad = {-0.2, -0.6};  // far (poles, lines) and near (wide lines, carpet)
@@ -83,6 +93,13 @@ struct SessionOptions {
   int max_corrective_walks = 2;
   double arrival_tolerance_mm = 150, arrival_tolerance_rad = 0.17;
   int max_relooks = 1;  // looks again after looking around when a look gave too few samples
+  // Still too few: the plan's cell is 600 mm wide and the robot stands where its walk ended, where another
+  // robot can hide the band the cell's centre saw past (heldout-10: pink 43-53% behind a defender). It walks to
+  // the pose near the target, within this reach on a lattice of this step and these turns, from which the
+  // structure predicts the most samples (choose_gaze), and looks from there (at most this many times).
+  double reposition_reach_mm = 400, reposition_step_mm = 200;
+  std::vector<double> reposition_turns_rad = {-0.3, 0.0, 0.3};
+  int max_repositions = 1;
   // Each planned pose's frames also add white (lines, poles) to the scanned white samples, and white is refitted
   // on them all, when the extraction needed at most this margin (the pose was known well there).
   int max_pooled_white_margin_px = 4;
@@ -102,6 +119,9 @@ struct SessionOptions {
   ExtractionOptions extraction;
   FitOptions fit;
   GazeOptions gaze;
+  // Every frame looking around or at a later step checks the planned colors learned so far against their objects
+  // in view; once the plan is done the robot looks around once more to check them all.
+  ReviewOptions review;
 
   std::string validation_error() const;  // empty when valid
 };
@@ -109,6 +129,7 @@ struct SessionOptions {
 struct SessionResult {
   LearnedColors colors;
   std::vector<StepOutcome> steps;
+  std::vector<ColorExtension> extensions;
   std::vector<illumination::RgPdf> illumination_histograms;  // Algorithm 1 line 3
   double robot_seconds = 0;   // from the session's start to its end, robot time
   std::size_t frames = 0;

@@ -43,6 +43,7 @@ std::string ExtractionOptions::validation_error() const {
   if (!(max_occluded_share >= 0 && max_occluded_share <= 1)) return "max_occluded_share must be in [0, 1]";
   if (!(max_chroma_sd > 0 && outlier_sds > 0)) return "max_chroma_sd and outlier_sds must be > 0";
   if (!(max_shading_share >= 0 && max_shading_share < 1)) return "max_shading_share must lie in [0, 1)";
+  if (!(face_chroma_levels >= 0)) return "face_chroma_levels must be >= 0";
   if (!(max_outlier_share >= 0 && max_outlier_share < 1)) return "max_outlier_share must be in [0, 1)";
   if (!(min_unknown_share >= 0 && min_unknown_share <= 1)) return "min_unknown_share must be in [0, 1]";
   return {};
@@ -399,8 +400,9 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
   // is one continuous spread, which the robust sds already measure.
   const bool box_faces = surface.kind == SurfaceKind::ObjectPart &&
                          context.field.objects.at(static_cast<std::size_t>(surface.object)).kind == world::ObjectKind::Goal;
-  const double shading_share = box_faces ? options.max_shading_share : 0.0;
-  internal::RobustSpread spread = internal::robust_spread(samples, options.outlier_sds, shading_share);
+  internal::RobustSpread spread =
+      box_faces ? internal::robust_spread(samples, options.outlier_sds, options.max_shading_share, options.face_chroma_levels)
+                : internal::robust_spread(samples, options.outlier_sds, 0.0);
   const double chroma_sd = std::max(spread.sd[1], spread.sd[2]);
   if (chroma_sd > options.max_chroma_sd || spread.outlier_share > options.max_outlier_share) {
     result.rejection = Rejection::TooSpread;
@@ -418,9 +420,13 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
 
 }  // namespace
 
-ExtractionResult extract_color_samples(const world::FieldStructure& field, const world::CameraIntrinsics& intrinsics,
-                                       const BelievedView& view, const color::YccImage& frame, FieldColor color,
-                                       const color::ColorMap* known, const ExtractionOptions& options) {
+namespace {
+
+// Every surface of `color` sampled in the frame, in the structure's order.
+std::vector<ExtractionResult> sample_each_surface(const world::FieldStructure& field,
+                                                  const world::CameraIntrinsics& intrinsics, const BelievedView& view,
+                                                  const color::YccImage& frame, FieldColor color,
+                                                  const color::ColorMap* known, const ExtractionOptions& options) {
   assert(options.validation_error().empty());
   if (frame.rows != intrinsics.height || frame.cols != intrinsics.width)
     throw std::invalid_argument("extract_color_samples: frame is " + std::to_string(frame.cols) + "x" +
@@ -437,10 +443,18 @@ ExtractionResult extract_color_samples(const world::FieldStructure& field, const
                         internal::known_color_labels(known),
                         color,
                         options};
+  std::vector<ExtractionResult> results;
+  for (const Surface& surface : surfaces_of_color(field, color)) results.push_back(sample_surface(context, surface));
+  return results;
+}
 
+}  // namespace
+
+ExtractionResult extract_color_samples(const world::FieldStructure& field, const world::CameraIntrinsics& intrinsics,
+                                       const BelievedView& view, const color::YccImage& frame, FieldColor color,
+                                       const color::ColorMap* known, const ExtractionOptions& options) {
   std::optional<ExtractionResult> best_taken, best_rejected;
-  for (const Surface& surface : surfaces_of_color(field, color)) {
-    ExtractionResult result = sample_surface(context, surface);
+  for (ExtractionResult& result : sample_each_surface(field, intrinsics, view, frame, color, known, options)) {
     if (result.ok()) {
       if (!best_taken || result.samples.size() > best_taken->samples.size()) best_taken = std::move(result);
     } else if (!best_rejected || result.silhouette_pixels > best_rejected->silhouette_pixels) {
@@ -452,6 +466,15 @@ ExtractionResult extract_color_samples(const world::FieldStructure& field, const
   ExtractionResult nothing;
   nothing.message = std::string("the structure has no surface of color ") + std::string(color::name_of(color));
   return nothing;
+}
+
+std::vector<ExtractionResult> extract_each_surface(const world::FieldStructure& field,
+                                                   const world::CameraIntrinsics& intrinsics, const BelievedView& view,
+                                                   const color::YccImage& frame, FieldColor color,
+                                                   const color::ColorMap* known, const ExtractionOptions& options) {
+  std::vector<ExtractionResult> results = sample_each_surface(field, intrinsics, view, frame, color, known, options);
+  std::erase_if(results, [](const ExtractionResult& result) { return result.silhouette_pixels == 0; });
+  return results;
 }
 
 }  // namespace autocolor::learning

@@ -47,9 +47,12 @@ std::string describe(const learning::SessionResult& result) {
       failed += "; " + color + " not learned: " + step.message;
     }
   }
+  std::string refitted;
+  for (const learning::ColorExtension& extension : result.extensions)
+    refitted += "; " + std::string(color::name_of(extension.color)) + " refitted from a later view in another light";
   char time[64];
   std::snprintf(time, sizeof time, " in %.1f s of robot time", result.robot_seconds);
-  return "learned " + (learned.empty() ? std::string("nothing") : learned) + time + failed;
+  return "learned " + (learned.empty() ? std::string("nothing") : learned) + time + refitted + failed;
 }
 
 }  // namespace

@@ -43,5 +43,18 @@ TEST(RobustSpread, AChromaShiftOffTheShadingLineIsOutliers) {
   EXPECT_NEAR(spread.outlier_share, 0.3, 0.01);
 }
 
+// Heldout-9's blue goal under a low sun, from (-1796, -1431, 120 deg): its inside lit (138, 192, 27), a side face
+// (55, 164, 88) in the fill light alone, 58% of the way to black along the line and 9.3 levels off it in Cb. With
+// the faces' own sds of a level the side face is outliers; the allowances for box faces take it in, and a grey
+// wall stays out.
+TEST(RobustSpread, FacesLitByDifferentMixesOfTwoLightsAreOneSurface) {
+  std::mt19937_64 rng(4);
+  const std::vector<cv::Vec3b> faces = mixture({138, 192, 27}, {55, 164, 88}, 300, rng);
+  EXPECT_NEAR(robust_spread(faces, 4, 0.4).outlier_share, 0.3, 0.01);
+  EXPECT_GT(robust_spread(faces, 4, 0.65).outlier_share, 0.25);  // within reach along the line, not across it
+  EXPECT_LT(robust_spread(faces, 4, 0.65, 12).outlier_share, 0.01);
+  EXPECT_NEAR(robust_spread(mixture({138, 192, 27}, {128, 128, 128}, 300, rng), 4, 0.65, 12).outlier_share, 0.3, 0.01);
+}
+
 }  // namespace
 }  // namespace autocolor::learning::internal

@@ -16,6 +16,7 @@
 #include "core/learning/known_color_tracker.hpp"
 #include "core/learning/learning_session.hpp"
 #include "core/learning/structure_view.hpp"
+#include "tests/learning/simulated_scenes.hpp"
 #include "robot/scenario/scenario.hpp"
 #include "robot/sim/frame_simulator.hpp"
 #include "robot/sim/sensor.hpp"
@@ -24,42 +25,9 @@
 namespace autocolor::learning {
 namespace {
 
-const scenario::Scenario& default_scenario() {
-  static const scenario::Scenario loaded = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/default.json");
-  return loaded;
-}
-
-// Seeded camera poses on the field looking at its objects: a random body pose, the head panned towards a random
-// object and tilted to its middle, so every frame shows something of the structure.
-std::vector<world::CameraPose> looking_poses(const world::FieldStructure& field, int count, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> x(-2300, 2300), y(-1500, 1500), jitter(-0.25, 0.25);
-  std::uniform_int_distribution<std::size_t> pick(0, field.objects.size() - 1);
-  std::vector<world::CameraPose> poses;
-  while (static_cast<int>(poses.size()) < count) {
-    const world::FieldObject& object = field.objects[pick(rng)];
-    const world::Pose2D body{x(rng), y(rng), 0};
-    const Eigen::Vector2d to = object.position - body.position();
-    if (to.norm() < 500 || to.norm() > 3000) continue;
-    const double heading = std::atan2(to.y(), to.x()) + jitter(rng);
-    const double tilt = std::atan2(0.5 * object.top_mm() - 260, to.norm()) + 0.3 * jitter(rng);
-    poses.push_back(world::camera_pose({body.x, body.y, heading}, {0, tilt}));
-  }
-  return poses;
-}
-
-// `count` ground-truth frames under the scenario's first light, from looking_poses(…, seed).
-std::vector<color::LabelledFrame> ground_truth_frames(const scenario::Scenario& scene, int count, std::uint64_t seed) {
-  sim::FrameSimulator simulator(scene);
-  std::vector<color::LabelledFrame> frames;
-  sim::SimulatedFrame frame;
-  std::mt19937_64 rng(seed);
-  for (const world::CameraPose& camera : looking_poses(scene.field, count, seed)) {
-    simulator.render(camera, scene.lighting.at(0), rng, frame);
-    frames.push_back({frame.image.clone(), frame.labels.clone()});
-  }
-  return frames;
-}
+using test::default_scenario;
+using test::ground_truth_frames;
+using test::looking_poses;
 
 // A session of the start scans alone (green, white, the turn for white when the scan finds too little) by a
 // robot at its start pose, which it knows exactly.

@@ -20,7 +20,9 @@ struct RobustSpread {
 // through the median: one surface lit more or less, e.g. a goal's front and side faces, moves only along it)
 // and the rest. An outlier lies more than `outlier_sds` robust sds of that rest from it in any channel, or
 // along the line farther than both twice that many robust sds and `shading_share` of the median's distance
-// from black (a face that much darker or brighter is the same surface).
-RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sds, double shading_share);
+// from black (a face that much darker or brighter is the same surface). Off the line a sample is within reach up to
+// `face_chroma_levels` whatever the sds: faces lit by different mixes of two lights turn a little in hue.
+RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sds, double shading_share,
+                           double face_chroma_levels = 0);
 
 }  // namespace autocolor::learning::internal

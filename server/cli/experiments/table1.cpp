@@ -56,6 +56,7 @@ json runs_json(const std::vector<experiments::Table1Run>& runs) {
     for (const auto& [name, value] : run.recall) recall[name] = value;
     list.push_back({{"config", run.config}, {"start", run.start}, {"planner", run.planner}, {"success", run.success},
                     {"recall", recall}, {"learned", run.learned}, {"unlearned", run.unlearned},
+                    {"extended", run.extended},
                     {"camera", run.camera}});
   }
   return list;

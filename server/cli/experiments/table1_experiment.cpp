@@ -132,6 +132,8 @@ Execution execute(const scenario::Scenario& scenario, std::size_t start, const p
         .push_back(std::string(color::name_of(step.color)) + ": " + step.message +
                    (step.learned ? " -> " + step.model + " model" : "") + " [pose error " + pose_errors.at(i) + "]");
   }
+  for (const learning::ColorExtension& extension : execution.session.extensions)
+    execution.run.extended.push_back(std::string(color::name_of(extension.color)) + ": " + extension.message);
   if (const color::ColorMap* map = execution.session.colors.map()) {
     const color::SegmentationScore score = color::evaluate_segmentation(
         *map, execution.vignetting ? corrected_frames(eval_frames, *execution.vignetting) : eval_frames,

@@ -47,6 +47,7 @@ struct Table1Run {
   int start = 0;
   bool success = false;
   std::vector<std::string> learned, unlearned;  // "color: last message" of every step learned / not learned
+  std::vector<std::string> extended;  // "color: message" of every later view that refitted a learned color
   std::string camera;                           // the camera calibration's message (empty when not calibrated)
   std::vector<std::pair<std::string, double>> recall;  // per target color present in the evaluation frames
 };

@@ -1,0 +1,84 @@
+// Second looks in a learning session against the simulated ERS-7: a color seen later in another light joins its
+// model (appearance_review.hpp), and a band hidden where the walk ended is looked at from nearby.
+
+#include <iostream>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/color/evaluation.hpp"
+#include "core/learning/known_color_tracker.hpp"
+#include "core/learning/learning_session.hpp"
+#include "robot/scenario/scenario.hpp"
+#include "robot/sim/simulated_robot.hpp"
+#include "tests/learning/simulated_scenes.hpp"
+
+namespace autocolor::learning {
+namespace {
+
+struct PlanRun {
+  SessionResult session;
+  double recall = 0;  // of the color over the ground-truth frames
+};
+
+PlanRun run_plan(const scenario::Scenario& scene, int start, std::uint64_t seed, const std::vector<LearningStep>& plan,
+             const SessionOptions& options, FieldColor scored) {
+  sim::SimulatedRobotOptions robot_options;
+  robot_options.start_pose_index = start;
+  robot_options.seed = seed;
+  sim::SimulatedRobot robot(scene, robot_options);
+  std::mt19937_64 rng(seed), filter_rng(seed + 7);
+  KnownColorTracker tracker(robot, scene.field, filter_rng);
+  PlanRun run{run_learning_session(robot, scene.field, scene.start_poses.at(start), plan, tracker, options, rng), 0};
+  if (const color::ColorMap* map = run.session.colors.map()) {
+    const std::vector<std::string> names(color::kFieldColorNames.begin(), color::kFieldColorNames.end());
+    run.recall = color::evaluate_segmentation(*map, test::ground_truth_frames(scene, 20, 98), names)
+                     .per_label[color::label_of(scored)]
+                     .recall();
+  }
+  return run;
+}
+
+// heldout-9's low sun from +x lights the beacons' sides turned to it twice as bright as the carpet and leaves the
+// others at a third. Its start 6's global plan learns pink on the blue-pink beacon from its shaded side; the
+// map then missed the lit pinks (recall 0.54 over Table I's frames). The last look around sees a lit pink band.
+TEST(SecondLooks, PinkSeenInTheSunAfterItsShadedSideWasLearnedJoinsItsModel) {
+  const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-9.json");
+  const std::vector<LearningStep> plan = {{{-1200, 1500, world::deg_to_rad(-120)}, FieldColor::Blue},
+                                          {{0, 900, world::deg_to_rad(-30)}, FieldColor::Yellow},
+                                          {{1200, 1500, world::deg_to_rad(30)}, FieldColor::Pink}};
+  SessionOptions without;
+  without.review.enabled = false;
+  const PlanRun once = run_plan(scene, 6, 17, plan, without, FieldColor::Pink);
+  const PlanRun reviewed = run_plan(scene, 6, 17, plan, SessionOptions{}, FieldColor::Pink);
+  for (const ColorExtension& extension : reviewed.session.extensions)
+    std::cout << color::name_of(extension.color) << ": " << extension.message << "\n";
+  std::cout << "pink recall " << once.recall << " from one side, " << reviewed.recall << " reviewed\n";
+  EXPECT_TRUE(once.session.extensions.empty());
+  EXPECT_LT(once.recall, 0.9);
+  ASSERT_FALSE(reviewed.session.extensions.empty());
+  EXPECT_GE(reviewed.recall, 0.9);
+}
+
+// heldout-10's eight robots: start 3's global plan looks for pink from (1800, -1500, -120 deg), where the walk left
+// the robot with the pink band 43% behind a defender (the learner takes at most 35%). From nearby it is in view.
+TEST(SecondLooks, ABandHiddenBehindARobotWhereTheWalkEndedIsLookedAtFromNearby) {
+  const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-10.json");
+  const std::vector<LearningStep> plan = {{{2400, -900, world::deg_to_rad(60)}, FieldColor::Yellow},
+                                          {{1200, -900, world::deg_to_rad(180)}, FieldColor::Blue},
+                                          {{1800, -1500, world::deg_to_rad(-120)}, FieldColor::Pink}};
+  SessionOptions staying;
+  staying.max_repositions = 0;
+  const PlanRun stayed = run_plan(scene, 3, 14, plan, staying, FieldColor::Pink);
+  const PlanRun moved = run_plan(scene, 3, 14, plan, SessionOptions{}, FieldColor::Pink);
+  std::cout << "pink from where the walk ended: " << stayed.session.steps.back().message << "\nfrom nearby: "
+            << moved.session.steps.back().message << "; recall " << moved.recall << "\n";
+  EXPECT_FALSE(stayed.session.steps.back().learned);
+  EXPECT_EQ(stayed.session.steps.back().rejection, Rejection::Occluded);
+  ASSERT_TRUE(moved.session.steps.back().learned);
+  EXPECT_GE(moved.recall, 0.9);
+}
+
+}  // namespace
+}  // namespace autocolor::learning
