@@ -2,8 +2,11 @@
 // A learning session (Algorithm 2 line 9, Algorithm 1 lines 2-3): green and white by scanning in place at the
 // start pose (turning in place and scanning again when the scan finds too little white), then each planned
 // (pose, color) step through an agent::Robot: walk there from the believed pose, point the head at the color's
-// best band, take samples over a few frames, fit the color, rebuild the map. A uniform sample of all its frames
-// gives the illumination's (r, g) histograms. Time is the robot's.
+// best band, take samples over a few frames, fit the color, rebuild the map; when the look gives too few, look
+// again from nearby. Later frames check the colors learned so far on their objects in view, and once the plan is
+// done each is looked at on another of its objects, from another side: a view in a light the model misses joins
+// it (appearance_review.hpp). A uniform sample of all its frames gives the illumination's (r, g) histograms. Time
+// is the robot's.
 
 #include <cstddef>
 #include <functional>

@@ -43,7 +43,7 @@ std::string ExtractionOptions::validation_error() const {
   if (!(max_occluded_share >= 0 && max_occluded_share <= 1)) return "max_occluded_share must be in [0, 1]";
   if (!(max_chroma_sd > 0 && outlier_sds > 0)) return "max_chroma_sd and outlier_sds must be > 0";
   if (!(max_shading_share >= 0 && max_shading_share < 1)) return "max_shading_share must lie in [0, 1)";
-  if (!(face_chroma_levels >= 0)) return "face_chroma_levels must be >= 0";
+  if (!(face_chroma_share >= 0)) return "face_chroma_share must be >= 0";
   if (!(max_outlier_share >= 0 && max_outlier_share < 1)) return "max_outlier_share must be in [0, 1)";
   if (!(min_unknown_share >= 0 && min_unknown_share <= 1)) return "min_unknown_share must be in [0, 1]";
   return {};
@@ -401,7 +401,7 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
   const bool box_faces = surface.kind == SurfaceKind::ObjectPart &&
                          context.field.objects.at(static_cast<std::size_t>(surface.object)).kind == world::ObjectKind::Goal;
   internal::RobustSpread spread =
-      box_faces ? internal::robust_spread(samples, options.outlier_sds, options.max_shading_share, options.face_chroma_levels)
+      box_faces ? internal::robust_spread(samples, options.outlier_sds, options.max_shading_share, options.face_chroma_share)
                 : internal::robust_spread(samples, options.outlier_sds, 0.0);
   const double chroma_sd = std::max(spread.sd[1], spread.sd[2]);
   if (chroma_sd > options.max_chroma_sd || spread.outlier_share > options.max_outlier_share) {

@@ -269,6 +269,30 @@ TEST(ExtractSamples, NothingOfTheColorInViewIsNotInView) {
   EXPECT_EQ(name_of(result.rejection), "not_in_view");
 }
 
+// From behind the centre looking at the +y side both of its beacons are in view, 3.4 m away: one result for each
+// pink band, both too small, and the single extraction is the rejection of the larger silhouette. Near one
+// beacon, the one band in view is the extraction.
+TEST(ExtractSamples, EachSurfaceInViewIsSampledAndTheSingleExtractionIsTheBestOfThem) {
+  const Shot far(facing(0, -1400, 0, 1950), {}, 9);
+  const std::vector<ExtractionResult> each =
+      extract_each_surface(far.field, kErs7, far.believed(), far.frame, FieldColor::Pink, nullptr);
+  ASSERT_EQ(each.size(), 2u);
+  EXPECT_NE(each[0].surface.object, each[1].surface.object);
+  for (const ExtractionResult& result : each) EXPECT_EQ(result.rejection, Rejection::TooFewPixels) << result.message;
+  const ExtractionResult& larger = each[0].silhouette_pixels >= each[1].silhouette_pixels ? each[0] : each[1];
+  const ExtractionResult single = extract_color_samples(far.field, kErs7, far.believed(), far.frame, FieldColor::Pink, nullptr);
+  EXPECT_EQ(single.surface.object, larger.surface.object);
+  EXPECT_EQ(single.rejection, larger.rejection);
+
+  const Shot near(kNearBeacon, {}, 9);
+  const std::vector<ExtractionResult> one =
+      extract_each_surface(near.field, kErs7, near.believed(), near.frame, FieldColor::Pink, nullptr);
+  ASSERT_EQ(one.size(), 1u);
+  ASSERT_TRUE(one[0].ok()) << one[0].message;
+  EXPECT_EQ(extract_color_samples(near.field, kErs7, near.believed(), near.frame, FieldColor::Pink, nullptr).samples.size(),
+            one[0].samples.size());
+}
+
 }  // namespace
 }  // namespace autocolor::learning
 

@@ -44,7 +44,8 @@ TEST(RobustSpread, AChromaShiftOffTheShadingLineIsOutliers) {
 }
 
 // Heldout-9's blue goal under a low sun, from (-1796, -1431, 120 deg): its inside lit (138, 192, 27), a side face
-// (55, 164, 88) in the fill light alone, 58% of the way to black along the line and 9.3 levels off it in Cb. With
+// (55, 164, 88) in the fill light alone, 58% of the way to black along the line and 9.3 levels off it in Cb (8% of
+// the inside's chroma, 120 levels from grey). With
 // the faces' own sds of a level the side face is outliers; the allowances for box faces take it in, and a grey
 // wall stays out.
 TEST(RobustSpread, FacesLitByDifferentMixesOfTwoLightsAreOneSurface) {
@@ -52,8 +53,8 @@ TEST(RobustSpread, FacesLitByDifferentMixesOfTwoLightsAreOneSurface) {
   const std::vector<cv::Vec3b> faces = mixture({138, 192, 27}, {55, 164, 88}, 300, rng);
   EXPECT_NEAR(robust_spread(faces, 4, 0.4).outlier_share, 0.3, 0.01);
   EXPECT_GT(robust_spread(faces, 4, 0.65).outlier_share, 0.25);  // within reach along the line, not across it
-  EXPECT_LT(robust_spread(faces, 4, 0.65, 12).outlier_share, 0.01);
-  EXPECT_NEAR(robust_spread(mixture({138, 192, 27}, {128, 128, 128}, 300, rng), 4, 0.65, 12).outlier_share, 0.3, 0.01);
+  EXPECT_LT(robust_spread(faces, 4, 0.65, 0.1).outlier_share, 0.01);
+  EXPECT_NEAR(robust_spread(mixture({138, 192, 27}, {128, 128, 128}, 300, rng), 4, 0.65, 0.1).outlier_share, 0.3, 0.01);
 }
 
 }  // namespace

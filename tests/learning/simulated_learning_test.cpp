@@ -175,7 +175,8 @@ TEST(SimulatedLearning, AWalkThatFellShortIsWalkedAgainFromTheCorrectedBelief) {
     options.max_corrective_walks = corrective_walks;
     std::mt19937_64 rng(5);
     const SessionResult result = run_learning_session(robot, scene.field, start, {&step, 1}, tracker, options, rng);
-    return std::hypot(result.believed_pose.x - step.target.x, result.believed_pose.y - step.target.y);
+    const world::Pose2D looked_from = result.steps.back().believed_pose;
+    return std::hypot(looked_from.x - step.target.x, looked_from.y - step.target.y);
   };
   // Without a second walk the robot stops about 30% of the way short; each walk again covers 70% of what is
   // left, so one more brings it within 9% of the way, under the tolerance.

@@ -32,7 +32,7 @@ std::pair<double, double> median_and_sd(std::vector<double>& values) {
 }  // namespace
 
 RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sds, double shading_share,
-                           double face_chroma_levels) {
+                           double face_chroma_share) {
   assert(!samples.empty());
   RobustSpread spread;
   const std::size_t n = samples.size();
@@ -64,12 +64,13 @@ RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sd
   }
 
   const double along_reach = std::max(2 * outlier_sds * along_sd, shading_share * from_black.norm());
+  const double across_reach = face_chroma_share * from_black.tail<2>().norm();
   spread.inliers.reserve(n);
   for (std::size_t i = 0; i < n; ++i) {
     bool inlier = std::abs(along[i] - along_centre) <= along_reach;
     for (std::size_t c = 0; c < 3; ++c)
       inlier = inlier && std::abs(across[c][i] - across_spread[c].first) <=
-                             std::max(outlier_sds * across_spread[c].second, face_chroma_levels);
+                             std::max(outlier_sds * across_spread[c].second, across_reach);
     if (inlier) spread.inliers.push_back(samples[i]);
   }
   spread.outlier_share = 1.0 - static_cast<double>(spread.inliers.size()) / static_cast<double>(n);

@@ -21,8 +21,9 @@ struct RobustSpread {
 // and the rest. An outlier lies more than `outlier_sds` robust sds of that rest from it in any channel, or
 // along the line farther than both twice that many robust sds and `shading_share` of the median's distance
 // from black (a face that much darker or brighter is the same surface). Off the line a sample is within reach up to
-// `face_chroma_levels` whatever the sds: faces lit by different mixes of two lights turn a little in hue.
+// `face_chroma_share` of the median's chroma (its distance from grey in Cb, Cr) whatever the sds: faces lit by
+// different mixes of two lights turn a little in hue.
 RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sds, double shading_share,
-                           double face_chroma_levels = 0);
+                           double face_chroma_share = 0);
 
 }  // namespace autocolor::learning::internal
