@@ -4,7 +4,9 @@ autocolor_test(planning_test
   DEPS autocolor::planning autocolor::learning)
 
 # Table I on the simulated robot: one challenging configuration, two starts (about 75 s on the loaded 2-core machine).
+# Six seeded learning sessions with their closing reviews: 100-180 s beside another test before those reviews.
 autocolor_test(table1_sim_test
   SOURCES table1_sim_test.cpp
-  DEPS autocolor::table1_experiments)
+  DEPS autocolor::table1_experiments
+  TIMEOUT 900)
 target_compile_definitions(table1_sim_test PRIVATE AUTOCOLOR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/robot/scenarios")

@@ -122,10 +122,12 @@ test("minor revisions of the map in use are stored, one per illumination, and ar
   try {
     const [first] = (await get(daemon, "/api/v1/jobs")).jobs;
     assert.equal((await finished(daemon, first.id)).state, "succeeded");
-    // A slow dimming the adapter follows with minor updates (Algorithm 1 lines 5-10).
+    // A slow dimming the adapter follows with minor updates (Algorithm 1 lines 5-10). To 70% it no longer needed
+    // one within the wait once the learning session's closing review had seen the colors from other sides; to 50%
+    // it does.
     const { lighting } = await get(daemon, "/api/v1/status");
     const ramp = await fetch(daemon.base + "/api/v1/lighting", {
-      method: "POST", body: JSON.stringify({ lux: lighting.lux * 0.7, cct: lighting.cct_k, mode: "ramp", duration_s: 60 }),
+      method: "POST", body: JSON.stringify({ lux: lighting.lux * 0.5, cct: lighting.cct_k, mode: "ramp", duration_s: 60 }),
     });
     assert.equal(ramp.status, 202);
     revision = await eventually(async () => (await get(daemon, "/api/v1/illuminations")).illuminations.find((i) => i.learned_how === "minor_revision"),
