@@ -122,9 +122,9 @@ test("minor revisions of the map in use are stored, one per illumination, and ar
   try {
     const [first] = (await get(daemon, "/api/v1/jobs")).jobs;
     assert.equal((await finished(daemon, first.id)).state, "succeeded");
-    // A slow dimming the adapter follows with minor updates (Algorithm 1 lines 5-10). To 70% it no longer needed
-    // one within the wait once the learning session's closing review had seen the colors from other sides; to 50%
-    // it does.
+    // A slow dimming the adapter follows with minor updates (Algorithm 1 lines 5-10). Since the thirteenth
+    // session (learning sessions review their colors and look again from nearby) no minor revision was stored
+    // within the wait on a dimming to 70%, twice; to 50%, one is. Why was not traced.
     const { lighting } = await get(daemon, "/api/v1/status");
     const ramp = await fetch(daemon.base + "/api/v1/lighting", {
       method: "POST", body: JSON.stringify({ lux: lighting.lux * 0.5, cct: lighting.cct_k, mode: "ramp", duration_s: 60 }),
