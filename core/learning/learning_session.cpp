@@ -256,13 +256,20 @@ class Session {
   // A planned color's objects in view in a light its model misses: refit it on all its appearances.
   void review_learned_colors(const agent::CameraFrame& seen) {
     if (!options_.review.enabled || !result_.colors.map()) return;
+    std::vector<FieldColor> reviewed;
+    for (std::size_t label = 0; label < appearances_.size(); ++label)
+      if (!appearances_[label].empty() &&
+          appearances_[label].size() < static_cast<std::size_t>(options_.review.max_appearances))
+        reviewed.push_back(static_cast<FieldColor>(label));
+    if (reviewed.empty()) return;
     const BelievedView view{tracker_.pose(), seen.head, tracker_.uncertainty(), options_.head_geometry};
-    for (std::size_t label = 0; label < appearances_.size(); ++label) {
-      std::vector<std::vector<cv::Vec3b>>& appearances = appearances_[label];
-      if (appearances.empty()) continue;
-      const FieldColor color = static_cast<FieldColor>(label);
-      for (const ExtractionResult& extraction : extract_each_surface(field_, intrinsics_, view, seen.image, color,
-                                                                     result_.colors.map(), options_.extraction)) {
+    // Every color is extracted with the map as it was when the frame came, before any refit below.
+    const std::vector<std::vector<ExtractionResult>> views = extract_each_surface(
+        field_, intrinsics_, view, seen.image, reviewed, result_.colors.map(), options_.extraction);
+    for (std::size_t i = 0; i < reviewed.size(); ++i) {
+      const FieldColor color = reviewed[i];
+      std::vector<std::vector<cv::Vec3b>>& appearances = appearances_[color::label_of(color)];
+      for (const ExtractionResult& extraction : views[i]) {
         if (appearances.size() >= static_cast<std::size_t>(options_.review.max_appearances)) break;
         if (!extraction.ok()) continue;
         const AppearanceCheck check =

@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -55,11 +56,11 @@ struct Context {
   const world::FieldStructure& field;
   const world::CameraIntrinsics& intrinsics;
   const BelievedView& view;
-  const world::CameraPose camera;
-  const StructureView predicted;
+  const world::CameraPose& camera;
+  const StructureView& predicted;
   const color::YccImage& frame;
-  const color::LabelImage classified;  // the frame under the known colors' map; empty without one
-  const internal::KnownColorLabels known;
+  const color::LabelImage& classified;  // the frame under the known colors' map; empty without one
+  const internal::KnownColorLabels& known;
   const FieldColor color;
   const ExtractionOptions& options;
 };
@@ -422,29 +423,29 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
 
 namespace {
 
-// Every surface of `color` sampled in the frame, in the structure's order.
-std::vector<ExtractionResult> sample_each_surface(const world::FieldStructure& field,
-                                                  const world::CameraIntrinsics& intrinsics, const BelievedView& view,
-                                                  const color::YccImage& frame, FieldColor color,
-                                                  const color::ColorMap* known, const ExtractionOptions& options) {
+// Every surface of each of `colors` sampled in the frame, in the structure's order: the structure is rendered
+// and the frame classified once for all of them.
+std::vector<std::vector<ExtractionResult>> sample_each_surface(const world::FieldStructure& field,
+                                                               const world::CameraIntrinsics& intrinsics,
+                                                               const BelievedView& view, const color::YccImage& frame,
+                                                               std::span<const FieldColor> colors,
+                                                               const color::ColorMap* known,
+                                                               const ExtractionOptions& options) {
   assert(options.validation_error().empty());
   if (frame.rows != intrinsics.height || frame.cols != intrinsics.width)
     throw std::invalid_argument("extract_color_samples: frame is " + std::to_string(frame.cols) + "x" +
                                 std::to_string(frame.rows) + ", the camera " + std::to_string(intrinsics.width) +
                                 "x" + std::to_string(intrinsics.height));
   const world::CameraPose camera = world::camera_pose(view.body, view.head, {}, view.geometry);
-  const Context context{field,
-                        intrinsics,
-                        view,
-                        camera,
-                        render_structure(field, intrinsics, camera),
-                        frame,
-                        known ? known->apply(frame) : color::LabelImage(),
-                        internal::known_color_labels(known),
-                        color,
-                        options};
-  std::vector<ExtractionResult> results;
-  for (const Surface& surface : surfaces_of_color(field, color)) results.push_back(sample_surface(context, surface));
+  const StructureView predicted = render_structure(field, intrinsics, camera);
+  const color::LabelImage classified = known ? known->apply(frame) : color::LabelImage();
+  const internal::KnownColorLabels known_labels = internal::known_color_labels(known);
+  std::vector<std::vector<ExtractionResult>> results;
+  for (FieldColor color : colors) {
+    const Context context{field, intrinsics, view, camera, predicted, frame, classified, known_labels, color, options};
+    std::vector<ExtractionResult>& of_color = results.emplace_back();
+    for (const Surface& surface : surfaces_of_color(field, color)) of_color.push_back(sample_surface(context, surface));
+  }
   return results;
 }
 
@@ -454,7 +455,9 @@ ExtractionResult extract_color_samples(const world::FieldStructure& field, const
                                        const BelievedView& view, const color::YccImage& frame, FieldColor color,
                                        const color::ColorMap* known, const ExtractionOptions& options) {
   std::optional<ExtractionResult> best_taken, best_rejected;
-  for (ExtractionResult& result : sample_each_surface(field, intrinsics, view, frame, color, known, options)) {
+  std::vector<std::vector<ExtractionResult>> sampled =
+      sample_each_surface(field, intrinsics, view, frame, {&color, 1}, known, options);
+  for (ExtractionResult& result : sampled.front()) {
     if (result.ok()) {
       if (!best_taken || result.samples.size() > best_taken->samples.size()) best_taken = std::move(result);
     } else if (!best_rejected || result.silhouette_pixels > best_rejected->silhouette_pixels) {
@@ -468,12 +471,16 @@ ExtractionResult extract_color_samples(const world::FieldStructure& field, const
   return nothing;
 }
 
-std::vector<ExtractionResult> extract_each_surface(const world::FieldStructure& field,
-                                                   const world::CameraIntrinsics& intrinsics, const BelievedView& view,
-                                                   const color::YccImage& frame, FieldColor color,
-                                                   const color::ColorMap* known, const ExtractionOptions& options) {
-  std::vector<ExtractionResult> results = sample_each_surface(field, intrinsics, view, frame, color, known, options);
-  std::erase_if(results, [](const ExtractionResult& result) { return result.silhouette_pixels == 0; });
+std::vector<std::vector<ExtractionResult>> extract_each_surface(const world::FieldStructure& field,
+                                                                const world::CameraIntrinsics& intrinsics,
+                                                                const BelievedView& view, const color::YccImage& frame,
+                                                                std::span<const FieldColor> colors,
+                                                                const color::ColorMap* known,
+                                                                const ExtractionOptions& options) {
+  std::vector<std::vector<ExtractionResult>> results =
+      sample_each_surface(field, intrinsics, view, frame, colors, known, options);
+  for (std::vector<ExtractionResult>& of_color : results)
+    std::erase_if(of_color, [](const ExtractionResult& result) { return result.silhouette_pixels == 0; });
   return results;
 }
 

@@ -5,6 +5,7 @@
 // known color; or why there are none to take.
 
 #include <cstddef>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -110,10 +111,13 @@ ExtractionResult extract_color_samples(const world::FieldStructure& field, const
                                        const BelievedView& view, const color::YccImage& frame, FieldColor color,
                                        const color::ColorMap* known, const ExtractionOptions& options = {});
 
-// The same for every surface of `color` whose silhouette is in view, each with its samples or its rejection.
-std::vector<ExtractionResult> extract_each_surface(const world::FieldStructure& field,
-                                                   const world::CameraIntrinsics& intrinsics, const BelievedView& view,
-                                                   const color::YccImage& frame, FieldColor color,
-                                                   const color::ColorMap* known, const ExtractionOptions& options = {});
+// The same for every surface of each of `colors` whose silhouette is in view, each with its samples or its
+// rejection, one list per color: the structure is rendered and the frame classified once for all of them.
+std::vector<std::vector<ExtractionResult>> extract_each_surface(const world::FieldStructure& field,
+                                                                const world::CameraIntrinsics& intrinsics,
+                                                                const BelievedView& view, const color::YccImage& frame,
+                                                                std::span<const FieldColor> colors,
+                                                                const color::ColorMap* known,
+                                                                const ExtractionOptions& options = {});
 
 }  // namespace autocolor::learning

@@ -274,8 +274,9 @@ TEST(ExtractSamples, NothingOfTheColorInViewIsNotInView) {
 // beacon, the one band in view is the extraction.
 TEST(ExtractSamples, EachSurfaceInViewIsSampledAndTheSingleExtractionIsTheBestOfThem) {
   const Shot far(facing(0, -1400, 0, 1950), {}, 9);
+  const FieldColor pink[] = {FieldColor::Pink};
   const std::vector<ExtractionResult> each =
-      extract_each_surface(far.field, kErs7, far.believed(), far.frame, FieldColor::Pink, nullptr);
+      extract_each_surface(far.field, kErs7, far.believed(), far.frame, pink, nullptr).front();
   ASSERT_EQ(each.size(), 2u);
   EXPECT_NE(each[0].surface.object, each[1].surface.object);
   for (const ExtractionResult& result : each) EXPECT_EQ(result.rejection, Rejection::TooFewPixels) << result.message;
@@ -286,7 +287,7 @@ TEST(ExtractSamples, EachSurfaceInViewIsSampledAndTheSingleExtractionIsTheBestOf
 
   const Shot near(kNearBeacon, {}, 9);
   const std::vector<ExtractionResult> one =
-      extract_each_surface(near.field, kErs7, near.believed(), near.frame, FieldColor::Pink, nullptr);
+      extract_each_surface(near.field, kErs7, near.believed(), near.frame, pink, nullptr).front();
   ASSERT_EQ(one.size(), 1u);
   ASSERT_TRUE(one[0].ok()) << one[0].message;
   EXPECT_EQ(extract_color_samples(near.field, kErs7, near.believed(), near.frame, FieldColor::Pink, nullptr).samples.size(),
