@@ -4,6 +4,7 @@ autocolor_library(learning
     sample_extraction.cpp
     learned_colors.cpp
     appearance_review.cpp
+    review_view.cpp
     gaze.cpp
     pose_tracker.cpp
     learning_session.cpp

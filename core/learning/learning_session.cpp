@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <variant>
 
+#include "core/learning/review_view.hpp"
+
 namespace autocolor::learning {
 
 std::string SessionOptions::validation_error() const {
@@ -304,28 +306,10 @@ class Session {
     }
   }
 
-  // Where to look at `color` on the objects `gaze` does not skip: of the poses where the structure predicts the
-  // review's expected samples (turns in place, and around each such object of the color at the review's ranges
-  // every 30 degrees, facing it, where the body can stand), the one whose bearing from the object looked at differs
-  // most from `first_sight` (the bearing from the first look's object to the camera), the nearest of those within
-  // the review's bearing tolerance of it. Nothing when none is predicted to give enough.
-  // A pose around an object looks at that object, so its bearing is known before the structure is rendered: the
-  // poses are predicted in the order that settles the choice, and most never are (every pose of every object,
-  // each rendered for each band of the color, cost heldout-10's eight-robot sessions minutes).
+  // Where to look at `color` again on the objects `gaze` does not skip (review_view.hpp), predicted with the
+  // tracker's present uncertainty; a pose facing an object looks at that object only.
   std::optional<world::Pose2D> review_view(FieldColor color, const GazeOptions& gaze, double first_sight) const {
-    const ReviewOptions& review = options_.review;
-    const world::Pose2D here = tracker_.pose();
-    struct Candidate {
-      world::Pose2D pose;
-      double sight_change, distance_mm;
-      int object;  // looked at; -1: a turn in place, which looks at whichever the gaze chooses
-    };
-    const auto sight_change = [&](const world::Pose2D& pose, int object) {
-      const Eigen::Vector2d sight = pose.position() - field_.objects.at(static_cast<std::size_t>(object)).position;
-      return std::abs(world::normalize_angle(std::atan2(sight.y(), sight.x()) - first_sight));
-    };
-    // The object a candidate's look is predicted to show enough of, if any.
-    const auto predicted_object = [&](const Candidate& candidate) -> std::optional<int> {
+    const ReviewPrediction predict = [&](const ReviewCandidate& candidate) -> std::optional<double> {
       GazeOptions looked = gaze;
       if (candidate.object >= 0)
         for (int other = 0; other < static_cast<int>(field_.objects.size()); ++other)
@@ -333,55 +317,12 @@ class Session {
       const std::optional<Gaze> seen = choose_gaze(field_, intrinsics_, options_.head_geometry, candidate.pose,
                                                     tracker_.uncertainty(), color, result_.colors, options_.extraction,
                                                     looked);
-      if (!seen || seen->expected_samples < review.min_expected_samples) return std::nullopt;
-      return seen->object;
+      if (!seen || seen->expected_samples < options_.review.min_expected_samples) return std::nullopt;
+      return sight_change(field_, seen->object, candidate.pose, first_sight);
     };
-    std::vector<Candidate> chosen;  // predicted to give enough, with their bearing changes
-    for (int turn = 0; turn < review.closing_headings; ++turn) {
-      Candidate candidate{{here.x, here.y, world::normalize_angle(here.theta + 2 * std::numbers::pi * turn / review.closing_headings)}, 0, 0, -1};
-      if (const std::optional<int> object = predicted_object(candidate))
-        chosen.push_back({candidate.pose, sight_change(candidate.pose, *object), 0, *object});
-    }
-    std::vector<Candidate> around;
-    for (std::size_t object = 0; object < field_.objects.size(); ++object) {
-      if (std::ranges::find(gaze.skipped_objects, static_cast<int>(object)) != gaze.skipped_objects.end()) continue;
-      if (std::ranges::none_of(field_.objects[object].bands, [&](const world::ColorBand& band) { return band.color == color; }))
-        continue;
-      const Eigen::Vector2d centre = field_.objects[object].position;
-      for (double range : review.ranges_mm)
-        for (int bearing = 0; bearing < 12; ++bearing) {
-          const double angle = bearing * std::numbers::pi / 6;
-          const Eigen::Vector2d position = centre + range * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-          if (!router_.can_stand(position)) continue;
-          const world::Pose2D pose{position.x(), position.y(), world::normalize_angle(angle + std::numbers::pi)};
-          around.push_back({pose, sight_change(pose, static_cast<int>(object)), (position - here.position()).norm(),
-                            static_cast<int>(object)});
-        }
-    }
-    // The most change any pose gives: the turns', or the first predicted around an object in falling change.
-    std::ranges::sort(around, std::ranges::greater{}, &Candidate::sight_change);
-    double most_change = -1;
-    for (const Candidate& candidate : chosen) most_change = std::max(most_change, candidate.sight_change);
-    for (const Candidate& candidate : around) {
-      if (candidate.sight_change <= most_change) break;
-      if (predicted_object(candidate)) {
-        most_change = candidate.sight_change;
-        break;
-      }
-    }
-    if (most_change < 0) return std::nullopt;
-    // The nearest within the tolerance: a turn, or the first predicted around an object in rising distance.
-    const double least_change = most_change - review.sight_tolerance_rad;
-    const Candidate* best = nullptr;
-    for (const Candidate& candidate : chosen)
-      if (candidate.sight_change >= least_change && !best) best = &candidate;
-    std::erase_if(around, [&](const Candidate& candidate) { return candidate.sight_change < least_change; });
-    std::ranges::sort(around, {}, &Candidate::distance_mm);
-    for (const Candidate& candidate : around) {
-      if (best && candidate.distance_mm >= best->distance_mm) break;
-      if (predicted_object(candidate)) return candidate.pose;
-    }
-    return best->pose;
+    return choose_review_view(review_candidates(field_, router_, tracker_.pose(), color, gaze.skipped_objects,
+                                                first_sight, options_.review),
+                              predict, options_.review.sight_tolerance_rad);
   }
 
   // All appearances of a color, each at most the review's share.

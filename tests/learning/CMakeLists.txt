@@ -1,6 +1,7 @@
 autocolor_test(learning_test
   SOURCES structure_view_test.cpp sample_extraction_test.cpp learned_colors_test.cpp sample_spread_test.cpp
     chroma_blob_test.cpp anchor_test.cpp gaze_test.cpp appearance_review_test.cpp
+    review_view_test.cpp
   DEPS autocolor::learning)
 
 # Against the simulated ERS-7 on the shipped default scenario.

@@ -1,0 +1,88 @@
+// The closing review's choice of where to look at a color again, on heldout-10's field (eight robots hide the
+// bands; every prediction renders the structure once per band of the color): predicting the candidates in the
+// order that settles the choice, beside the baseline of predicting every one of them (what the thirteenth
+// session's first version did) and choosing by the same rule. Counter `predictions`: candidates rendered.
+#include <algorithm>
+#include <optional>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "core/learning/gaze.hpp"
+#include "core/learning/learned_colors.hpp"
+#include "core/learning/review_view.hpp"
+#include "robot/scenario/scenario.hpp"
+
+namespace {
+
+using namespace autocolor;
+
+struct ReviewFixture {
+  scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-10.json");
+  world::Router router{scene.field};
+  learning::LearnedColors known;
+  world::CameraIntrinsics intrinsics;
+  learning::ReviewOptions review;
+  std::vector<int> learned_from;  // the first pink object, as if pink's look had sampled it
+  const double first_sight = 0.5;
+  std::vector<learning::ReviewCandidate> candidates;
+  int predictions = 0;
+
+  ReviewFixture() {
+    for (std::size_t i = 0; i < scene.field.objects.size() && learned_from.empty(); ++i)
+      for (const world::ColorBand& band : scene.field.objects[i].bands)
+        if (band.color == world::FieldColor::Pink) learned_from = {static_cast<int>(i)};
+    candidates = learning::review_candidates(scene.field, router, scene.start_poses.front(), world::FieldColor::Pink,
+                                             learned_from, first_sight, review);
+  }
+
+  std::optional<double> predict(const learning::ReviewCandidate& candidate) {
+    ++predictions;
+    learning::GazeOptions gaze{.skipped_objects = learned_from};
+    if (candidate.object >= 0)
+      for (int other = 0; other < static_cast<int>(scene.field.objects.size()); ++other)
+        if (other != candidate.object) gaze.skipped_objects.push_back(other);
+    const std::optional<learning::Gaze> seen =
+        learning::choose_gaze(scene.field, intrinsics, {}, candidate.pose, {40, 0.05}, world::FieldColor::Pink, known, {}, gaze);
+    if (!seen || seen->expected_samples < review.min_expected_samples) return std::nullopt;
+    return learning::sight_change(scene.field, seen->object, candidate.pose, first_sight);
+  }
+};
+
+void BM_ReviewViewOrderedPredictions(benchmark::State& state) {
+  ReviewFixture fixture;
+  for (auto _ : state) {
+    fixture.predictions = 0;
+    benchmark::DoNotOptimize(learning::choose_review_view(
+        fixture.candidates, [&](const learning::ReviewCandidate& c) { return fixture.predict(c); },
+        fixture.review.sight_tolerance_rad));
+  }
+  state.counters["candidates"] = static_cast<double>(fixture.candidates.size());
+  state.counters["predictions"] = fixture.predictions;
+}
+BENCHMARK(BM_ReviewViewOrderedPredictions)->Unit(benchmark::kMillisecond);
+
+// Baseline: every candidate predicted, then the most change and the nearest within the tolerance of it.
+void BM_ReviewViewEveryCandidatePredicted(benchmark::State& state) {
+  ReviewFixture fixture;
+  for (auto _ : state) {
+    fixture.predictions = 0;
+    double most_change = -1;
+    std::vector<std::optional<double>> changes;
+    for (const learning::ReviewCandidate& candidate : fixture.candidates) {
+      changes.push_back(fixture.predict(candidate));
+      if (changes.back()) most_change = std::max(most_change, *changes.back());
+    }
+    const learning::ReviewCandidate* best = nullptr;
+    for (std::size_t i = 0; i < changes.size(); ++i)
+      if (changes[i] && *changes[i] >= most_change - fixture.review.sight_tolerance_rad &&
+          (!best || fixture.candidates[i].distance_mm < best->distance_mm))
+        best = &fixture.candidates[i];
+    benchmark::DoNotOptimize(best);
+  }
+  state.counters["candidates"] = static_cast<double>(fixture.candidates.size());
+  state.counters["predictions"] = fixture.predictions;
+}
+BENCHMARK(BM_ReviewViewEveryCandidatePredicted)->Unit(benchmark::kMillisecond);
+
+}  // namespace
