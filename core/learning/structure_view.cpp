@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -24,6 +25,33 @@ int band_at_height(const world::FieldObject& object, double z) {
   return Surface::kBelowBands;
 }
 
+// The pixels an object can cover: a rectangle around its bounding corners' images (the whole image when one is
+// behind the camera), a pixel beyond for rounding. A field's clutter and robots each cover a few percent of a view,
+// and a ray need not be cast at the rest.
+struct ImageExtent {
+  int object;
+  int u_begin, u_end, v_begin, v_end;  // half-open
+};
+
+std::optional<ImageExtent> image_extent(const world::FieldStructure& field, int object,
+                                        const world::CameraIntrinsics& intrinsics, const world::CameraPose& camera) {
+  ImageExtent extent{object, 0, intrinsics.width, 0, intrinsics.height};
+  double u_low = std::numeric_limits<double>::infinity(), u_high = -u_low, v_low = u_low, v_high = -u_low;
+  for (const Eigen::Vector3d& corner : internal::bounding_corners(field.objects[static_cast<std::size_t>(object)])) {
+    const std::optional<Eigen::Vector2d> pixel = world::project(intrinsics, camera, corner);
+    if (!pixel) return extent;
+    u_low = std::min(u_low, pixel->x()), u_high = std::max(u_high, pixel->x());
+    v_low = std::min(v_low, pixel->y()), v_high = std::max(v_high, pixel->y());
+  }
+  // Pixel u's centre is at u + 0.5.
+  const auto first = [](double low) { return static_cast<int>(std::floor(std::max(-1e6, low) - 0.5)) - 1; };
+  const auto past = [](double high) { return static_cast<int>(std::ceil(std::min(1e6, high) - 0.5)) + 2; };
+  extent.u_begin = std::max(0, first(u_low)), extent.u_end = std::min(intrinsics.width, past(u_high));
+  extent.v_begin = std::max(0, first(v_low)), extent.v_end = std::min(intrinsics.height, past(v_high));
+  if (extent.u_begin >= extent.u_end || extent.v_begin >= extent.v_end) return std::nullopt;
+  return extent;
+}
+
 StructureView render(const world::FieldStructure& field, std::optional<int> only_object,
                      const world::CameraIntrinsics& intrinsics, const world::CameraPose& camera) {
   StructureView view{cv::Mat1w(intrinsics.height, intrinsics.width, kNothingCode),
@@ -31,17 +59,30 @@ StructureView render(const world::FieldStructure& field, std::optional<int> only
                      color::LabelImage(intrinsics.height, intrinsics.width, color::kUnknownLabel)};
   const int first = only_object.value_or(0);
   const int last = only_object ? *only_object + 1 : static_cast<int>(field.objects.size());
+  std::vector<ImageExtent> extents;
+  for (int i = first; i < last; ++i)
+    if (const std::optional<ImageExtent> extent = image_extent(field, i, intrinsics, camera)) extents.push_back(*extent);
+  const world::PixelRays rays(intrinsics, camera);
+  std::vector<const ImageExtent*> in_row;
   for (int v = 0; v < intrinsics.height; ++v) {
-    for (int u = 0; u < intrinsics.width; ++u) {
-      const Eigen::Vector3d ray = world::pixel_ray(intrinsics, camera, u + 0.5, v + 0.5);
+    in_row.clear();
+    for (const ImageExtent& extent : extents)
+      if (v >= extent.v_begin && v < extent.v_end) in_row.push_back(&extent);
+    // One object alone covers only its extent: the rest of the image stays Nothing without a ray.
+    if (only_object && in_row.empty()) continue;
+    const int u_begin = only_object ? in_row.front()->u_begin : 0;
+    const int u_end = only_object ? in_row.front()->u_end : intrinsics.width;
+    for (int u = u_begin; u < u_end; ++u) {
+      const Eigen::Vector3d ray = rays(u + 0.5, v + 0.5);
       double nearest = std::numeric_limits<double>::infinity();
       Surface surface;
-      for (int i = first; i < last; ++i) {
-        const world::FieldObject& object = field.objects[static_cast<std::size_t>(i)];
+      for (const ImageExtent* extent : in_row) {
+        if (u < extent->u_begin || u >= extent->u_end) continue;
+        const world::FieldObject& object = field.objects[static_cast<std::size_t>(extent->object)];
         const std::optional<double> t = internal::hit_object(camera.position, ray, object);
         if (t && *t < nearest) {
           nearest = *t;
-          surface = Surface::part(i, band_at_height(object, camera.position.z() + *t * ray.z()));
+          surface = Surface::part(extent->object, band_at_height(object, camera.position.z() + *t * ray.z()));
         }
       }
       if (!only_object && surface.kind == SurfaceKind::Nothing && ray.z() < -1e-9) {

@@ -46,8 +46,18 @@ std::optional<Eigen::Vector2d> project(const CameraIntrinsics& intrinsics, const
 }
 
 Eigen::Vector3d pixel_ray(const CameraIntrinsics& intrinsics, const CameraPose& pose, double u, double v) {
-  const Eigen::Vector3d in_camera((u - intrinsics.cx()) / intrinsics.fx(), (v - intrinsics.cy()) / intrinsics.fy(), 1.0);
-  return (pose.field_from_camera * in_camera).normalized();
+  return PixelRays(intrinsics, pose)(u, v);
+}
+
+PixelRays::PixelRays(const CameraIntrinsics& intrinsics, const CameraPose& pose)
+    : field_from_camera_(pose.field_from_camera),
+      cx_(intrinsics.cx()),
+      cy_(intrinsics.cy()),
+      fx_(intrinsics.fx()),
+      fy_(intrinsics.fy()) {}
+
+Eigen::Vector3d PixelRays::operator()(double u, double v) const {
+  return (field_from_camera_ * Eigen::Vector3d((u - cx_) / fx_, (v - cy_) / fy_, 1.0)).normalized();
 }
 
 std::optional<Eigen::Vector3d> intersect_plane(const CameraIntrinsics& intrinsics, const CameraPose& pose, double u,

@@ -57,6 +57,17 @@ std::optional<Eigen::Vector2d> project(const CameraIntrinsics& intrinsics, const
 // Unit direction in the field frame of the ray through pixel (u, v).
 Eigen::Vector3d pixel_ray(const CameraIntrinsics& intrinsics, const CameraPose& pose, double u, double v);
 
+// pixel_ray for many pixels of one view, the focal lengths (two tangents) computed once, not per pixel.
+class PixelRays {
+ public:
+  PixelRays(const CameraIntrinsics& intrinsics, const CameraPose& pose);
+  Eigen::Vector3d operator()(double u, double v) const;
+
+ private:
+  Eigen::Matrix3d field_from_camera_;
+  double cx_, cy_, fx_, fy_;
+};
+
 // Where the ray through pixel (u, v) meets the plane z = height_mm, or nothing when it points away from it.
 std::optional<Eigen::Vector3d> intersect_plane(const CameraIntrinsics& intrinsics, const CameraPose& pose, double u,
                                                double v, double height_mm = 0);

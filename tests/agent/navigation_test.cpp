@@ -56,7 +56,7 @@ TEST(WalkTo, RePlansFromTheEstimateUntilThereWhenEachWalkFallsShort) {
 TEST(WalkTo, GoesAroundAnObjectInTheWayKeepingTheClearance) {
   // A 300 × 1200 mm goal across the straight line from start to target.
   world::FieldStructure field;
-  field.objects.push_back({.id = "goal", .kind = world::ObjectKind::Goal, .position = {0, 0}, .width_mm = 1200,
+  field.objects.push_back({.id = "goal", .kind = world::ObjectKind::Goal, .position = {0, 0}, .bands = {}, .width_mm = 1200,
                            .depth_mm = 300, .height_mm = 300, .facing_rad = 0});
   const world::Footprint goal = world::obstacle_footprints(field).at(0);
   const world::Pose2D start{-1200, 100, 0}, target{1200, -100, 0};

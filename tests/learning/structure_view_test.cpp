@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
+#include "tests/learning/every_object_cast.hpp"
 #include "tests/support/label_scene.hpp"
 
 namespace autocolor::learning {
@@ -40,6 +41,41 @@ TEST(StructureView, AgreesWithIndependentRayCasterOverRandomPoses) {
       }
   }
   EXPECT_GE(static_cast<double>(agree) / total, 0.9999);
+}
+
+// A field crowded with robots turned every way, seen from poses among them, some a few centimetres from a robot
+// (its bounding corners partly behind the camera): the culled cast meets the same solid at the same depth at
+// every pixel as testing every object at every pixel.
+TEST(StructureView, CullingByImageExtentMeetsWhatTestingEveryObjectMeets) {
+  world::FieldStructure field = autocolor::test::legged_league_field();
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> x(-2500, 2500), y(-1700, 1700), angle(-3.1, 3.1), tilt(-0.6, 0.3);
+  for (int i = 0; i < 12; ++i)
+    field.objects.push_back({.id = "robot", .kind = world::ObjectKind::Robot, .position = {x(rng), y(rng)},
+                             .bands = {}, .width_mm = 180, .depth_mm = 300, .height_mm = 300, .facing_rad = angle(rng),
+                             .is_landmark = false});
+  long pixels = 0, hits = 0;
+  for (int trial = 0; trial < 36; ++trial) {
+    world::Pose2D body{x(rng), y(rng), angle(rng)};
+    if (trial % 3 == 0) {  // just off a robot's side, facing it
+      const world::FieldObject& robot = field.objects[field.objects.size() - 1 - static_cast<std::size_t>(trial % 12)];
+      body = {robot.position.x() - 200 * std::cos(body.theta), robot.position.y() - 200 * std::sin(body.theta), body.theta};
+    }
+    const world::CameraPose camera = world::camera_pose(body, {0.9 * angle(rng) / 3.1, tilt(rng)});
+    const StructureView view = render_structure(field, kErs7, camera);
+    const test::NearestSolids oracle = test::cast_every_object(field, kErs7, camera);
+    for (int v = 0; v < kErs7.height; ++v)
+      for (int u = 0; u < kErs7.width; ++u) {
+        const Surface surface = surface_of_code(view.surface(v, u));
+        const int object = surface.kind == SurfaceKind::ObjectPart ? surface.object : -1;
+        ASSERT_EQ(object, oracle.object(v, u)) << "trial " << trial << " pixel " << u << ", " << v;
+        if (object >= 0) {
+          ASSERT_FLOAT_EQ(view.depth_mm(v, u), static_cast<float>(oracle.depth_mm(v, u)));
+        }
+        ++pixels, hits += object >= 0;
+      }
+  }
+  EXPECT_GT(hits, pixels / 20);  // the poses do see the objects
 }
 
 TEST(StructureView, BeaconBandsStackAndDepthIsTheClosedFormDistance) {

@@ -75,4 +75,21 @@ std::optional<double> hit_object(const Eigen::Vector3d& origin, const Eigen::Vec
   return std::nullopt;
 }
 
+std::array<Eigen::Vector3d, 8> bounding_corners(const world::FieldObject& object) {
+  double along = object.radius_mm, across = object.radius_mm, height = object.top_mm(), facing = 0;
+  if (object.kind == world::ObjectKind::Ball) height = 2 * object.radius_mm;
+  if (object.kind == world::ObjectKind::Goal || object.kind == world::ObjectKind::Robot) {
+    along = 0.5 * object.depth_mm, across = 0.5 * object.width_mm, height = object.height_mm;
+    facing = object.facing_rad;
+  }
+  const Eigen::Vector2d forward(std::cos(facing), std::sin(facing)), left(-forward.y(), forward.x());
+  std::array<Eigen::Vector3d, 8> corners;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector2d at =
+        object.position + ((i & 1) ? along : -along) * forward + ((i & 2) ? across : -across) * left;
+    corners[static_cast<std::size_t>(i)] = {at.x(), at.y(), (i & 4) ? height : 0.0};
+  }
+  return corners;
+}
+
 }  // namespace autocolor::learning::internal

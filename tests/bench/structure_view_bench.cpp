@@ -1,0 +1,49 @@
+// The structure's prediction of a view (render_structure: every pixel's surface, depth and label), which the
+// learner computes for every look, gaze and review frame, on heldout-10's field (six landmarks, a ball and eight
+// robots) from its start poses looking at the field: culled by each object's image extent, beside the baseline
+// of testing every object at every pixel (the prediction before the fourteenth session).
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "core/learning/structure_view.hpp"
+#include "robot/scenario/scenario.hpp"
+#include "tests/learning/every_object_cast.hpp"
+
+namespace {
+
+using namespace autocolor;
+
+struct ViewFixture {
+  scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-10.json");
+  world::CameraIntrinsics intrinsics;
+  std::vector<world::CameraPose> cameras;
+
+  ViewFixture() {
+    for (const world::Pose2D& start : scene.start_poses)
+      for (double pan : {-0.8, 0.0, 0.8}) cameras.push_back(world::camera_pose(start, {pan, -0.2}));
+  }
+};
+
+void BM_RenderStructureCulled(benchmark::State& state) {
+  const ViewFixture fixture;
+  std::size_t next = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        learning::render_structure(fixture.scene.field, fixture.intrinsics, fixture.cameras[next++ % fixture.cameras.size()]));
+  state.counters["objects"] = static_cast<double>(fixture.scene.field.objects.size());
+}
+BENCHMARK(BM_RenderStructureCulled)->Unit(benchmark::kMillisecond);
+
+// Baseline: the nearest solid only (no carpet, lines or labels), every object tested at every pixel.
+void BM_CastEveryObjectAtEveryPixel(benchmark::State& state) {
+  const ViewFixture fixture;
+  std::size_t next = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(learning::test::cast_every_object(fixture.scene.field, fixture.intrinsics,
+                                                               fixture.cameras[next++ % fixture.cameras.size()]));
+  state.counters["objects"] = static_cast<double>(fixture.scene.field.objects.size());
+}
+BENCHMARK(BM_CastEveryObjectAtEveryPixel)->Unit(benchmark::kMillisecond);
+
+}  // namespace
