@@ -16,8 +16,8 @@ std::string ReviewOptions::validation_error() const {
   if (!(min_chroma_ratio > 0 && max_chroma_ratio >= min_chroma_ratio)) return "chroma ratios must satisfy 0 < min <= max";
   if (!(min_chroma >= 0)) return "min_chroma must be >= 0";
   if (max_appearances < 1 || samples_per_appearance < 2) return "max_appearances must be >= 1, samples_per_appearance >= 2";
-  if (closing_headings < 0 || !(min_expected_samples >= 0) || !(sight_tolerance_rad >= 0))
-    return "closing_headings, min_expected_samples and sight_tolerance_rad must be >= 0";
+  if (closing_looks < 0 || closing_headings < 0 || !(min_expected_samples >= 0) || !(sight_tolerance_rad >= 0))
+    return "closing_looks, closing_headings, min_expected_samples and sight_tolerance_rad must be >= 0";
   for (double range : ranges_mm)
     if (!(range > 0)) return "ranges_mm must be > 0";
   return {};

@@ -31,10 +31,12 @@ struct ReviewOptions {
   int max_appearances = 4;       // per color, the first look's included
   // Each appearance weighs alike in the refit: a goal's first look gave 14 000 samples, a beacon's other side 80.
   std::size_t samples_per_appearance = 600;
-  // Once the plan is done the session looks at each planned color on an object it was not learned from, from the
-  // side most unlike its first look's (within this tolerance, the nearest): turning in place to one of this many
-  // evenly spaced headings, or walking to a pose at one of these ranges from such an object, where the structure
-  // predicts at least this many samples of it.
+  // Once the plan is done the session looks at each planned color on objects it was not learned from, up to this
+  // many times, each from the side most unlike every side it was seen from (within this tolerance, the nearest):
+  // turning in place to one of this many evenly spaced headings, or walking to a pose at one of these ranges from
+  // such an object, where the structure predicts at least this many samples of it. Two looks were tried on
+  // heldout-9's start 9 (pink learned 3.6 m away): 24 s more of robot time, and pink's recall the same, 0.84.
+  int closing_looks = 1;
   int closing_headings = 8;
   std::vector<double> ranges_mm = {900, 1300};
   double min_expected_samples = 60;

@@ -132,9 +132,8 @@ class Session {
     outcome.anchored = outcome.anchored || extraction.anchored;
     if (!outcome.scanned) {
       learned_from_[color::label_of(color)].insert(extraction.surface.object);
-      const Eigen::Vector2d sight =
-          view.body.position() - field_.objects.at(static_cast<std::size_t>(extraction.surface.object)).position;
-      if (!first_sight_[color::label_of(color)]) first_sight_[color::label_of(color)] = std::atan2(sight.y(), sight.x());
+      std::vector<double>& sights = sights_[color::label_of(color)];
+      if (sights.empty()) sights.push_back(sight_bearing(field_, extraction.surface.object, view.body));
     }
     samples.insert(samples.end(), extraction.samples.begin(), extraction.samples.end());
   }
@@ -285,44 +284,47 @@ class Session {
     }
   }
 
-  // Once the plan is done: each planned color is looked at on an object it was not learned from, from the side
-  // most unlike the one its first look saw (under a low sun the side turned away is another color), walking there
-  // unless a turn in place shows it.
+  // Once the plan is done: each planned color is looked at on objects it was not learned from, from the sides most
+  // unlike those it was seen from (under a low sun the side turned away is another color), walking there unless a
+  // turn in place shows it.
   void review_other_objects() {
     for (std::size_t label = 0; label < appearances_.size(); ++label) {
-      if (appearances_[label].empty() || !first_sight_[label]) continue;
+      if (appearances_[label].empty() || sights_[label].empty()) continue;
       const FieldColor color = static_cast<FieldColor>(label);
       GazeOptions others = options_.gaze;
       others.skipped_objects.assign(learned_from_[label].begin(), learned_from_[label].end());
-      const std::optional<world::Pose2D> view = review_view(color, others, *first_sight_[label]);
-      if (!view) continue;
-      go_to(*view);
-      const std::optional<Gaze> gaze = choose_gaze(field_, intrinsics_, options_.head_geometry, tracker_.pose(),
-                                                   tracker_.uncertainty(), color, result_.colors, options_.extraction,
-                                                   others);
-      if (!gaze) continue;
-      settle_head(gaze->head);
-      for (int i = 0; i < options_.frames_per_look; ++i) review_learned_colors(frame());
+      for (int look = 0; look < options_.review.closing_looks; ++look) {
+        const std::optional<ReviewCandidate> view = review_view(color, others, sights_[label]);
+        if (!view) break;
+        go_to(view->pose);
+        const std::optional<Gaze> gaze = choose_gaze(field_, intrinsics_, options_.head_geometry, tracker_.pose(),
+                                                     tracker_.uncertainty(), color, result_.colors,
+                                                     options_.extraction, others);
+        if (!gaze) break;
+        sights_[label].push_back(sight_bearing(field_, gaze->object, tracker_.pose()));
+        settle_head(gaze->head);
+        for (int i = 0; i < options_.frames_per_look; ++i) review_learned_colors(frame());
+      }
     }
   }
 
   // Where to look at `color` again on the objects `gaze` does not skip (review_view.hpp), predicted with the
   // tracker's present uncertainty; a pose facing an object looks at that object only.
-  std::optional<world::Pose2D> review_view(FieldColor color, const GazeOptions& gaze, double first_sight) const {
+  std::optional<ReviewCandidate> review_view(FieldColor color, const GazeOptions& gaze, std::span<const double> seen) const {
     const ReviewPrediction predict = [&](const ReviewCandidate& candidate) -> std::optional<double> {
       GazeOptions looked = gaze;
       if (candidate.object >= 0)
         for (int other = 0; other < static_cast<int>(field_.objects.size()); ++other)
           if (other != candidate.object) looked.skipped_objects.push_back(other);
-      const std::optional<Gaze> seen = choose_gaze(field_, intrinsics_, options_.head_geometry, candidate.pose,
-                                                    tracker_.uncertainty(), color, result_.colors, options_.extraction,
-                                                    looked);
-      if (!seen || seen->expected_samples < options_.review.min_expected_samples) return std::nullopt;
-      return sight_change(field_, seen->object, candidate.pose, first_sight);
+      const std::optional<Gaze> predicted = choose_gaze(field_, intrinsics_, options_.head_geometry, candidate.pose,
+                                                         tracker_.uncertainty(), color, result_.colors,
+                                                         options_.extraction, looked);
+      if (!predicted || predicted->expected_samples < options_.review.min_expected_samples) return std::nullopt;
+      return sight_change(sight_bearing(field_, predicted->object, candidate.pose), seen);
     };
-    return choose_review_view(review_candidates(field_, router_, tracker_.pose(), color, gaze.skipped_objects,
-                                                first_sight, options_.review),
-                              predict, options_.review.sight_tolerance_rad);
+    return choose_review_view(
+        review_candidates(field_, router_, tracker_.pose(), color, gaze.skipped_objects, seen, options_.review),
+        predict, options_.review.sight_tolerance_rad);
   }
 
   // All appearances of a color, each at most the review's share.
@@ -417,7 +419,9 @@ class Session {
   // Per label, the samples of each appearance of a planned color, its first look's first.
   std::array<std::vector<std::vector<cv::Vec3b>>, color::kFieldColorCount> appearances_;
   std::array<std::set<int>, color::kFieldColorCount> learned_from_;  // per label, the objects its looks sampled
-  std::array<std::optional<double>, color::kFieldColorCount> first_sight_;  // per label, object-to-camera bearing
+  // Per label, the sight bearings (review_view.hpp) a planned color was seen from: its first look's, then each
+  // closing look's.
+  std::array<std::vector<double>, color::kFieldColorCount> sights_;
   std::size_t scanned_white_samples_ = 0;
   std::size_t illumination_candidates_ = 0;  // frames offered to the illumination's sample so far
 };

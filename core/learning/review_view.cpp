@@ -3,17 +3,25 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace autocolor::learning {
 
-double sight_change(const world::FieldStructure& field, int object, const world::Pose2D& pose, double first_sight) {
+double sight_bearing(const world::FieldStructure& field, int object, const world::Pose2D& pose) {
   const Eigen::Vector2d sight = pose.position() - field.objects.at(static_cast<std::size_t>(object)).position;
-  return std::abs(world::normalize_angle(std::atan2(sight.y(), sight.x()) - first_sight));
+  return std::atan2(sight.y(), sight.x());
+}
+
+double sight_change(double bearing, std::span<const double> seen) {
+  if (seen.empty()) throw std::invalid_argument("sight_change: no bearing seen to compare with");
+  double least = std::numbers::pi;
+  for (double other : seen) least = std::min(least, std::abs(world::normalize_angle(bearing - other)));
+  return least;
 }
 
 std::vector<ReviewCandidate> review_candidates(const world::FieldStructure& field, const world::Router& router,
                                                const world::Pose2D& here, FieldColor color,
-                                               std::span<const int> skipped_objects, double first_sight,
+                                               std::span<const int> skipped_objects, std::span<const double> seen,
                                                const ReviewOptions& options) {
   std::vector<ReviewCandidate> candidates;
   for (int turn = 0; turn < options.closing_headings; ++turn)
@@ -28,17 +36,17 @@ std::vector<ReviewCandidate> review_candidates(const world::FieldStructure& fiel
       for (int bearing = 0; bearing < 12; ++bearing) {
         const double angle = bearing * std::numbers::pi / 6;
         const Eigen::Vector2d position = centre + range * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-        if (!router.can_stand(position)) continue;
+        if (!field.on_carpet(position) || !router.can_stand(position)) continue;
         const world::Pose2D facing{position.x(), position.y(), world::normalize_angle(angle + std::numbers::pi)};
         candidates.push_back({facing, (position - here.position()).norm(), static_cast<int>(object),
-                              sight_change(field, static_cast<int>(object), facing, first_sight)});
+                              sight_change(sight_bearing(field, static_cast<int>(object), facing), seen)});
       }
   }
   return candidates;
 }
 
-std::optional<world::Pose2D> choose_review_view(std::vector<ReviewCandidate> candidates,
-                                                const ReviewPrediction& predict, double sight_tolerance_rad) {
+std::optional<ReviewCandidate> choose_review_view(std::vector<ReviewCandidate> candidates,
+                                                  const ReviewPrediction& predict, double sight_tolerance_rad) {
   // Those whose change is unknown are predicted all (the turns: a handful); the rest wait, most changed first.
   std::vector<ReviewCandidate> predicted, waiting;
   for (ReviewCandidate& candidate : candidates) {
@@ -71,9 +79,9 @@ std::optional<world::Pose2D> choose_review_view(std::vector<ReviewCandidate> can
   std::ranges::stable_sort(waiting, {}, &ReviewCandidate::distance_mm);
   for (const ReviewCandidate& candidate : waiting) {
     if (best && candidate.distance_mm >= best->distance_mm) break;
-    if (predict(candidate)) return candidate.pose;
+    if (predict(candidate)) return candidate;
   }
-  return best->pose;
+  return *best;
 }
 
 }  // namespace autocolor::learning

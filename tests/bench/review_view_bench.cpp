@@ -24,7 +24,7 @@ struct ReviewFixture {
   world::CameraIntrinsics intrinsics;
   learning::ReviewOptions review;
   std::vector<int> learned_from;  // the first pink object, as if pink's look had sampled it
-  const double first_sight = 0.5;
+  const std::vector<double> seen = {0.5};  // the first look saw its object from this bearing
   std::vector<learning::ReviewCandidate> candidates;
   int predictions = 0;
 
@@ -33,7 +33,7 @@ struct ReviewFixture {
       for (const world::ColorBand& band : scene.field.objects[i].bands)
         if (band.color == world::FieldColor::Pink) learned_from = {static_cast<int>(i)};
     candidates = learning::review_candidates(scene.field, router, scene.start_poses.front(), world::FieldColor::Pink,
-                                             learned_from, first_sight, review);
+                                             learned_from, seen, review);
   }
 
   std::optional<double> predict(const learning::ReviewCandidate& candidate) {
@@ -42,10 +42,10 @@ struct ReviewFixture {
     if (candidate.object >= 0)
       for (int other = 0; other < static_cast<int>(scene.field.objects.size()); ++other)
         if (other != candidate.object) gaze.skipped_objects.push_back(other);
-    const std::optional<learning::Gaze> seen =
+    const std::optional<learning::Gaze> predicted =
         learning::choose_gaze(scene.field, intrinsics, {}, candidate.pose, {40, 0.05}, world::FieldColor::Pink, known, {}, gaze);
-    if (!seen || seen->expected_samples < review.min_expected_samples) return std::nullopt;
-    return learning::sight_change(scene.field, seen->object, candidate.pose, first_sight);
+    if (!predicted || predicted->expected_samples < review.min_expected_samples) return std::nullopt;
+    return learning::sight_change(learning::sight_bearing(scene.field, predicted->object, candidate.pose), seen);
   }
 };
 

@@ -99,6 +99,9 @@ TEST(ReviewOptions, NamesWhatIsWrong) {
   options.min_chroma_ratio = 2;
   options.max_chroma_ratio = 1;
   EXPECT_EQ(options.validation_error(), "chroma ratios must satisfy 0 < min <= max");
+  ReviewOptions looks;
+  looks.closing_looks = -1;
+  EXPECT_NE(looks.validation_error().find("closing_looks"), std::string::npos);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -70,11 +71,12 @@ TEST(ReviewView, ChoosesWhatPredictingEveryCandidateWouldAndPredictsEachAtMostOn
       ++predictions;
       return scene.outcome[index];
     };
-    const std::optional<world::Pose2D> chosen = choose_review_view(scene.candidates, predict, kTolerance);
+    const std::optional<ReviewCandidate> chosen = choose_review_view(scene.candidates, predict, kTolerance);
     const std::optional<world::Pose2D> expected = brute_force(scene);
     ASSERT_EQ(chosen.has_value(), expected.has_value()) << "trial " << trial;
     if (chosen) {
-      ASSERT_EQ(chosen->x, expected->x) << "trial " << trial;
+      ASSERT_EQ(chosen->pose.x, expected->x) << "trial " << trial;
+      ASSERT_EQ(chosen->sight_change, scene.outcome[static_cast<std::size_t>(expected->x)]) << "trial " << trial;
     }
     for (int count : times) ASSERT_LE(count, 1) << "trial " << trial;
     candidates += scene.candidates.size();
@@ -83,15 +85,23 @@ TEST(ReviewView, ChoosesWhatPredictingEveryCandidateWouldAndPredictsEachAtMostOn
   EXPECT_LT(static_cast<double>(predictions), 0.5 * static_cast<double>(candidates));
 }
 
-TEST(ReviewView, CandidatesTurnInPlaceOrFaceAnObjectOfTheColorAtTheReviewsRanges) {
+TEST(ReviewView, SightChangeIsTheLeastAngleToAnyBearingSeen) {
+  const std::vector<double> seen = {0.1, 2.0, -3.0};
+  EXPECT_NEAR(sight_change(1.0, seen), 0.9, 1e-12);
+  EXPECT_NEAR(sight_change(3.0, seen), 2 * std::numbers::pi - 6.0, 1e-12);  // across +-pi from -3.0
+  EXPECT_NEAR(sight_change(0.1, seen), 0, 1e-12);
+  EXPECT_THROW(sight_change(0, {}), std::invalid_argument);
+}
+
+TEST(ReviewView, CandidatesTurnInPlaceOrFaceAnObjectOfTheColorOnTheCarpetAtTheReviewsRanges) {
   const world::FieldStructure field = planning::test::default_field();
   const world::Router router(field);
   const ReviewOptions options;
   const world::Pose2D here{300, -200, 0.4};
-  const double first_sight = 1.0;
+  const std::vector<double> seen = {1.0, -2.0};
   const std::vector<int> skipped = {0};  // the first pink beacon: learned from
   const std::vector<ReviewCandidate> candidates =
-      review_candidates(field, router, here, FieldColor::Pink, skipped, first_sight, options);
+      review_candidates(field, router, here, FieldColor::Pink, skipped, seen, options);
   int turns = 0;
   std::vector<int> around(field.objects.size());
   for (const ReviewCandidate& candidate : candidates) {
@@ -108,9 +118,12 @@ TEST(ReviewView, CandidatesTurnInPlaceOrFaceAnObjectOfTheColorAtTheReviewsRanges
     const double range = sight.norm();
     EXPECT_TRUE(std::abs(range - 900) < 1e-6 || std::abs(range - 1300) < 1e-6) << range;
     EXPECT_NEAR(world::normalize_angle(std::atan2(-sight.y(), -sight.x()) - candidate.pose.theta), 0, 1e-9);  // facing it
-    EXPECT_NEAR(*candidate.sight_change, std::abs(world::normalize_angle(std::atan2(sight.y(), sight.x()) - first_sight)), 1e-9);
+    const double bearing = std::atan2(sight.y(), sight.x());
+    EXPECT_NEAR(*candidate.sight_change, std::min(std::abs(world::normalize_angle(bearing - seen[0])),
+                                                  std::abs(world::normalize_angle(bearing - seen[1]))), 1e-9);
     EXPECT_NEAR(candidate.distance_mm, (candidate.pose.position() - here.position()).norm(), 1e-9);
     EXPECT_TRUE(router.can_stand(candidate.pose.position()));
+    EXPECT_TRUE(field.on_carpet(candidate.pose.position()));  // the beacons stand at its edge: none beyond them
   }
   EXPECT_EQ(turns, options.closing_headings);
   // The other three beacons carry pink; the learned-from one, the goals and the ball are not looked at.
