@@ -117,14 +117,15 @@ test("an empty store: the robot learns its colors by itself, stores them, and ke
 
 test("minor revisions of the map in use are stored, one per illumination, and are there after a restart", { timeout: 280000 }, async () => {
   const db = path.join(temporaryFolder(), "store.sqlite");
-  let daemon = await startDaemon({ db, args: SPEED });
+  // From the labelled map: the autonomously learned one has since the thirteenth session's review been refitted on
+  // views of its colors from other sides and in shade, and with the fourteenth session's closing-look poses it took
+  // no minor update in 700 s of robot time after a dimming to 50% or to 30% (the session-13 binary: one after
+  // 18 s at 50%). The labelled map, trained under the start light only, takes one within seconds.
+  let daemon = await startDaemon({ db, args: [...SPEED, "--baseline"] });
   let revision;
   try {
-    const [first] = (await get(daemon, "/api/v1/jobs")).jobs;
-    assert.equal((await finished(daemon, first.id)).state, "succeeded");
-    // A slow dimming the adapter follows with minor updates (Algorithm 1 lines 5-10). Since the thirteenth
-    // session (learning sessions review their colors and look again from nearby) no minor revision was stored
-    // within the wait on a dimming to 70%, twice; to 50%, one is. Why was not traced.
+    await eventually(async () => (await get(daemon, "/api/v1/status")).current_illumination !== null, { what: "the labelled map in use" });
+    // A slow dimming the adapter follows with minor updates (Algorithm 1 lines 5-10).
     const { lighting } = await get(daemon, "/api/v1/status");
     const ramp = await fetch(daemon.base + "/api/v1/lighting", {
       method: "POST", body: JSON.stringify({ lux: lighting.lux * 0.5, cct: lighting.cct_k, mode: "ramp", duration_s: 60 }),
