@@ -27,8 +27,10 @@ std::string SessionOptions::validation_error() const {
   if (trusted_scanned_white_samples < 1) return "trusted_scanned_white_samples must be >= 1";
   if (!(turned_position_sd_mm >= 0)) return "turned_position_sd_mm must be >= 0";
   if (line_scan_headings < 0 || max_relooks < 0) return "line_scan_headings and max_relooks must be >= 0";
-  if (max_repositions < 0 || !(reposition_reach_mm >= 0) || !(reposition_step_mm > 0) || reposition_turns_rad.empty())
-    return "max_repositions and reposition_reach_mm must be >= 0, reposition_step_mm > 0, reposition_turns_rad not empty";
+  if (max_repositions < 0 || !(reposition_reach_mm >= 0) || !(reposition_step_mm > 0) || reposition_turns_rad.empty() ||
+      !(reposition_enough_samples >= static_cast<double>(extraction.min_pixels)))
+    return "max_repositions and reposition_reach_mm must be >= 0, reposition_step_mm > 0, reposition_turns_rad not "
+           "empty, reposition_enough_samples >= extraction.min_pixels";
   if (std::string error = extraction.validation_error(); !error.empty()) return "extraction: " + error;
   if (std::string error = fit.map.validation_error(); !error.empty()) return "fit.map: " + error;
   if (std::string error = review.validation_error(); !error.empty()) return "review: " + error;
@@ -380,7 +382,11 @@ class Session {
           const std::optional<Gaze> gaze = choose_gaze(field_, intrinsics_, options_.head_geometry, pose,
                                                        tracker_.uncertainty(), color, result_.colors,
                                                        options_.extraction, options_.gaze);
-          if (gaze && gaze->expected_samples > best_samples) best_samples = gaze->expected_samples, best = pose;
+          if (!gaze) continue;
+          const double samples = std::min(gaze->expected_samples, options_.reposition_enough_samples);
+          const double off = (position - target.position()).norm();
+          if (samples > best_samples || (samples == best_samples && best && off < (best->position() - target.position()).norm()))
+            best_samples = samples, best = pose;
         }
       }
     return best;

@@ -99,8 +99,11 @@ struct SessionOptions {
   // Still too few: the plan's cell is 600 mm wide and the robot stands where its walk ended, where another
   // robot can hide the band the cell's centre saw past (heldout-10: pink 43-53% behind a defender). It walks to
   // the pose near the target, within this reach on a lattice of this step and these turns, from which the
-  // structure predicts the most samples (choose_gaze), and looks from there (at most this many times).
+  // structure predicts the most samples (choose_gaze), up to this many (the one nearest the target of those that
+  // predict as many), and looks from there (at most this many times). Without the cap it took heldout-10's pink
+  // from 0.35 m, the band filling the view beside a defender, and learned what the map then called pink nowhere.
   double reposition_reach_mm = 400, reposition_step_mm = 200;
+  double reposition_enough_samples = 1000;
   std::vector<double> reposition_turns_rad = {-0.3, 0.0, 0.3};
   int max_repositions = 1;
   // Each planned pose's frames also add white (lines, poles) to the scanned white samples, and white is refitted

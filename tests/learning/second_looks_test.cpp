@@ -80,5 +80,33 @@ TEST(SecondLooks, ABandHiddenBehindARobotWhereTheWalkEndedIsLookedAtFromNearby) 
   EXPECT_GE(moved.recall, 0.9);
 }
 
+// The same plan with Table I's seed for heldout-10's start 3: the walk ends with pink hidden again, and the pose
+// near the target that predicts the most samples stood 0.35 m from the band, which filled the view beside the
+// defender; the map learned there called no ground-truth pink pink. Enough samples, nearest the target, is a view
+// at an ordinary range, anchored by the yellow band above.
+TEST(SecondLooks, TheLookFromNearbyTakesEnoughSamplesNotTheMost) {
+  const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-10.json");
+  const std::vector<LearningStep> plan = {{{2400, -900, world::deg_to_rad(60)}, FieldColor::Yellow},
+                                          {{1800, -1500, world::deg_to_rad(-120)}, FieldColor::Pink},
+                                          {{1200, -900, world::deg_to_rad(180)}, FieldColor::Blue}};
+  SessionOptions most;
+  most.reposition_enough_samples = 1e9;
+  const PlanRun closest = run_plan(scene, 3, 1014, plan, most, FieldColor::Pink);
+  const PlanRun enough = run_plan(scene, 3, 1014, plan, SessionOptions{}, FieldColor::Pink);
+  const Eigen::Vector2d band = scene.field.objects.at(1).position;  // beacon-yellow-pink
+  const StepOutcome& near = closest.session.steps.at(3);
+  const StepOutcome& ordinary = enough.session.steps.at(3);
+  std::cout << "the most: " << near.message << " from " << (near.believed_pose.position() - band).norm()
+            << " mm, recall " << closest.recall << "\nenough: " << ordinary.message << " from "
+            << (ordinary.believed_pose.position() - band).norm() << " mm, recall " << enough.recall << "\n";
+  ASSERT_EQ(near.color, FieldColor::Pink);
+  EXPECT_LT((near.believed_pose.position() - band).norm(), 500);
+  EXPECT_LT(closest.recall, 0.5);
+  ASSERT_TRUE(ordinary.learned);
+  EXPECT_TRUE(ordinary.anchored);
+  EXPECT_GT((ordinary.believed_pose.position() - band).norm(), 500);
+  EXPECT_GE(enough.recall, 0.9);
+}
+
 }  // namespace
 }  // namespace autocolor::learning
