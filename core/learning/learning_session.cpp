@@ -4,8 +4,6 @@
 #include <array>
 #include <cmath>
 #include <iterator>
-#include <limits>
-#include <numbers>
 #include <set>
 #include <stdexcept>
 #include <variant>
