@@ -36,7 +36,7 @@ std::vector<ReviewCandidate> review_candidates(const world::FieldStructure& fiel
       for (int bearing = 0; bearing < 12; ++bearing) {
         const double angle = bearing * std::numbers::pi / 6;
         const Eigen::Vector2d position = centre + range * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-        if (!field.on_carpet(position) || !router.can_stand(position)) continue;
+        if (!router.can_stand(position)) continue;
         const world::Pose2D facing{position.x(), position.y(), world::normalize_angle(angle + std::numbers::pi)};
         candidates.push_back({facing, (position - here.position()).norm(), static_cast<int>(object),
                               sight_change(sight_bearing(field, static_cast<int>(object), facing), seen)});

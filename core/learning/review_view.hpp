@@ -1,8 +1,8 @@
 #pragma once
 // Where the closing review looks at a learned color again: once the plan is done, each planned color is looked at
 // on objects it was not learned from, from the sides most unlike those it was seen from (under a low sun the side
-// turned away is another color). The candidates are turns in place and poses around each such object, facing it,
-// on the carpet; of those from which the structure predicts enough samples, the one whose bearing from the object
+// turned away is another color). The candidates are turns in place and poses around each such object, facing it;
+// of those from which the structure predicts enough samples, the one whose bearing from the object
 // looked at differs most from every bearing seen, the nearest of those within a tolerance of it.
 // Predicting a pose renders the structure once per band of the color, and a field has hundreds of candidates
 // (heldout-10's eight-robot sessions spent minutes on them): a pose facing an object looks at that object, so its
@@ -38,7 +38,7 @@ double sight_change(double bearing, std::span<const double> seen);
 
 // The closing review's candidates for `color` from `here`: `options.closing_headings` turns in place, then poses
 // at `options.ranges_mm` every 30 degrees around each object with a band of the color that is not skipped,
-// facing it, on the carpet where the body can stand. `seen`: the sight bearings the color was seen from.
+// facing it, where the body can stand. `seen`: the sight bearings the color was seen from.
 std::vector<ReviewCandidate> review_candidates(const world::FieldStructure& field, const world::Router& router,
                                                const world::Pose2D& here, FieldColor color,
                                                std::span<const int> skipped_objects, std::span<const double> seen,

@@ -93,7 +93,7 @@ TEST(ReviewView, SightChangeIsTheLeastAngleToAnyBearingSeen) {
   EXPECT_THROW(sight_change(0, {}), std::invalid_argument);
 }
 
-TEST(ReviewView, CandidatesTurnInPlaceOrFaceAnObjectOfTheColorOnTheCarpetAtTheReviewsRanges) {
+TEST(ReviewView, CandidatesTurnInPlaceOrFaceAnObjectOfTheColorAtTheReviewsRanges) {
   const world::FieldStructure field = planning::test::default_field();
   const world::Router router(field);
   const ReviewOptions options;
@@ -123,7 +123,6 @@ TEST(ReviewView, CandidatesTurnInPlaceOrFaceAnObjectOfTheColorOnTheCarpetAtTheRe
                                                   std::abs(world::normalize_angle(bearing - seen[1]))), 1e-9);
     EXPECT_NEAR(candidate.distance_mm, (candidate.pose.position() - here.position()).norm(), 1e-9);
     EXPECT_TRUE(router.can_stand(candidate.pose.position()));
-    EXPECT_TRUE(field.on_carpet(candidate.pose.position()));  // the beacons stand at its edge: none beyond them
   }
   EXPECT_EQ(turns, options.closing_headings);
   // The other three beacons carry pink; the learned-from one, the goals and the ball are not looked at.
