@@ -117,10 +117,11 @@ test("an empty store: the robot learns its colors by itself, stores them, and ke
 
 test("minor revisions of the map in use are stored, one per illumination, and are there after a restart", { timeout: 280000 }, async () => {
   const db = path.join(temporaryFolder(), "store.sqlite");
-  // From the labelled map: the autonomously learned one has since the thirteenth session's review been refitted on
-  // views of its colors from other sides and in shade, and with the fourteenth session's closing-look poses it took
-  // no minor update in 700 s of robot time after a dimming to 50% or to 30% (the session-13 binary: one after
-  // 18 s at 50%). The labelled map, trained under the start light only, takes one within seconds.
+  // From the labelled map: the autonomously learned one is refitted on views of its colors from other sides and in
+  // shade (the thirteenth session's review), and whether it then needs a minor update at all depends on where the
+  // review looked: with 1c83e47's closing-look poses none came in 700 s of robot time after a dimming to 50% or to
+  // 30%; with 208eaa6's, one after 18 s at 50%. The labelled map, trained under the start light only, takes one
+  // within seconds.
   let daemon = await startDaemon({ db, args: [...SPEED, "--baseline"] });
   let revision;
   try {
