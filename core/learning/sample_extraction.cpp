@@ -419,10 +419,6 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
   return result;
 }
 
-}  // namespace
-
-namespace {
-
 // Every surface of each of `colors` sampled in the frame, in the structure's order: the structure is rendered
 // and the frame classified once for all of them.
 std::vector<std::vector<ExtractionResult>> sample_each_surface(const world::FieldStructure& field,
