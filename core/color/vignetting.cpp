@@ -54,12 +54,77 @@ struct ChannelRings {
   }
 };
 
-std::string describe(const Vignetting& vignetting, const VignettingEstimate& estimate) {
+// One surface's fit: per channel its corner gain when its rings span enough, and how many rings it had.
+struct SurfaceFit {
+  std::array<std::optional<double>, 3> gain;
+  std::array<int, 3> rings{};
+  std::size_t pixels = 0;  // in rings with enough of the surface
+};
+
+SurfaceFit fit_surface(const UniformSurface& surface, const cv::Size& size, const CameraResponseModel& camera,
+                       const VignettingEstimateOptions& options) {
+  if (surface.frames.size() != surface.masks.size())
+    throw std::invalid_argument("estimate_vignetting: surface '" + surface.name + "' needs one mask per frame");
+  std::vector<Ring> rings(static_cast<std::size_t>(options.radius_bins));
+  for (std::size_t f = 0; f < surface.frames.size(); ++f) {
+    const YccImage& frame = surface.frames[f];
+    if (surface.masks[f].size() != frame.size() || frame.size() != size)
+      throw std::invalid_argument("estimate_vignetting: frames and masks must share one size");
+    for (int row = 0; row < frame.rows; ++row)
+      for (int col = 0; col < frame.cols; ++col) {
+        if (surface.masks[f](row, col) == 0) continue;
+        const double radius2 = normalized_radius2(frame.size(), col, row);
+        const auto bin = std::min(static_cast<std::size_t>(radius2 * options.radius_bins), rings.size() - 1);
+        const cv::Vec3b& p = frame(row, col);
+        const Rgb rgb = ycc_to_rgb({static_cast<double>(p[0]), static_cast<double>(p[1]), static_cast<double>(p[2])});
+        Ring& ring = rings[bin];
+        ++ring.codes[0][clamp_to_byte(rgb.r)];
+        ++ring.codes[1][clamp_to_byte(rgb.g)];
+        ++ring.codes[2][clamp_to_byte(rgb.b)];
+        ++ring.pixels;
+        ring.radius2_sum += radius2;
+      }
+  }
+
+  // Per channel, its usable rings: mean r², pixel count (the weight) and the ring median's linear signal. A ring
+  // whose median is clipped in a channel tells nothing of that channel (a green carpet's red is at 0 after the
+  // boost), but still of the others.
+  std::array<ChannelRings, 3> channels;
+  SurfaceFit fit;
+  for (const Ring& ring : rings) {
+    if (ring.pixels < surface.min_pixels_per_ring) continue;
+    const LinearSignal median = camera.to_linear(Rgb{ring.median_code(0), ring.median_code(1), ring.median_code(2)});
+    fit.pixels += ring.pixels;
+    for (std::size_t c = 0; c < 3; ++c) {
+      if (median.clipped_low[c] || median.clipped_high[c]) continue;
+      channels[c].radius2.push_back(ring.radius2_sum / static_cast<double>(ring.pixels));
+      channels[c].weight.push_back(static_cast<double>(ring.pixels));
+      channels[c].signal.push_back(median.rgb[static_cast<Eigen::Index>(c)]);
+    }
+  }
+  for (std::size_t c = 0; c < 3; ++c) {
+    fit.rings[c] = static_cast<int>(channels[c].radius2.size());
+    if (channels[c].spans(options)) fit.gain[c] = channels[c].corner_gain();
+  }
+  return fit;
+}
+
+std::string describe(const Vignetting& vignetting, const VignettingEstimate& estimate,
+                     std::span<const UniformSurface> surfaces) {
   char text[200];
   std::snprintf(text, sizeof text, "corner gain r %.3f, g %.3f, b %.3f from %zu pixels (rings used %d, %d, %d)",
                 vignetting.corner_gain[0], vignetting.corner_gain[1], vignetting.corner_gain[2], estimate.pixels,
                 estimate.rings_used[0], estimate.rings_used[1], estimate.rings_used[2]);
-  return text;
+  std::string described = text, unmeasured;
+  for (std::size_t c = 0; c < 3; ++c) {
+    if (estimate.measured_on[c] < 0)
+      unmeasured += std::string(unmeasured.empty() ? "" : ", ") + kChannelNames[c];
+    else if (surfaces.size() > 1)
+      described += std::string(c == 0 ? "; " : ", ") + kChannelNames[c] + " on " +
+                   surfaces[static_cast<std::size_t>(estimate.measured_on[c])].name;
+  }
+  if (!unmeasured.empty()) described += "; " + unmeasured + " clipped on every surface, green's gain taken";
+  return described;
 }
 
 }  // namespace
@@ -78,70 +143,38 @@ std::string VignettingEstimateOptions::validation_error() const {
   return {};
 }
 
-VignettingEstimate estimate_vignetting(std::span<const YccImage> frames, std::span<const cv::Mat1b> masks,
-                                       const CameraResponseModel& camera, const VignettingEstimateOptions& options) {
+VignettingEstimate estimate_vignetting(std::span<const UniformSurface> surfaces, const CameraResponseModel& camera,
+                                       const VignettingEstimateOptions& options) {
   if (const std::string error = options.validation_error(); !error.empty())
     throw std::invalid_argument("VignettingEstimateOptions: " + error);
-  if (frames.size() != masks.size()) throw std::invalid_argument("estimate_vignetting: one mask per frame is needed");
-  std::vector<Ring> rings(static_cast<std::size_t>(options.radius_bins));
-  for (std::size_t f = 0; f < frames.size(); ++f) {
-    const YccImage& frame = frames[f];
-    if (masks[f].size() != frame.size() || frame.size() != frames.front().size())
-      throw std::invalid_argument("estimate_vignetting: frames and masks must share one size");
-    for (int row = 0; row < frame.rows; ++row)
-      for (int col = 0; col < frame.cols; ++col) {
-        if (masks[f](row, col) == 0) continue;
-        const double radius2 = normalized_radius2(frame.size(), col, row);
-        const auto bin = std::min(static_cast<std::size_t>(radius2 * options.radius_bins), rings.size() - 1);
-        const cv::Vec3b& p = frame(row, col);
-        const Rgb rgb = ycc_to_rgb({static_cast<double>(p[0]), static_cast<double>(p[1]), static_cast<double>(p[2])});
-        Ring& ring = rings[bin];
-        ++ring.codes[0][clamp_to_byte(rgb.r)];
-        ++ring.codes[1][clamp_to_byte(rgb.g)];
-        ++ring.codes[2][clamp_to_byte(rgb.b)];
-        ++ring.pixels;
-        ring.radius2_sum += radius2;
-      }
-  }
+  if (surfaces.empty()) throw std::invalid_argument("estimate_vignetting: no surface given");
+  std::optional<cv::Size> size;
+  for (const UniformSurface& surface : surfaces)
+    if (!surface.frames.empty() && !size) size = surface.frames.front().size();
+  std::vector<SurfaceFit> fits;
+  for (const UniformSurface& surface : surfaces) fits.push_back(fit_surface(surface, size.value_or(cv::Size()), camera, options));
 
-  // Per channel, its usable rings: mean r², pixel count (the weight) and the ring median's linear signal. A ring
-  // whose median is clipped in a channel tells nothing of that channel (a green carpet's red is at 0 after the
-  // boost), but still of the others.
-  std::array<ChannelRings, 3> channels;
   VignettingEstimate estimate;
-  for (const Ring& ring : rings) {
-    if (ring.pixels < options.min_pixels_per_bin) continue;
-    const LinearSignal median = camera.to_linear(Rgb{ring.median_code(0), ring.median_code(1), ring.median_code(2)});
-    estimate.pixels += ring.pixels;
-    for (std::size_t c = 0; c < 3; ++c) {
-      if (median.clipped_low[c] || median.clipped_high[c]) continue;
-      channels[c].radius2.push_back(ring.radius2_sum / static_cast<double>(ring.pixels));
-      channels[c].weight.push_back(static_cast<double>(ring.pixels));
-      channels[c].signal.push_back(median.rgb[static_cast<Eigen::Index>(c)]);
-    }
-  }
-  std::array<std::optional<double>, 3> measured;
+  for (const SurfaceFit& fit : fits) estimate.pixels += fit.pixels;
   for (std::size_t c = 0; c < 3; ++c) {
-    estimate.rings_used[c] = static_cast<int>(channels[c].radius2.size());
-    if (channels[c].spans(options)) measured[c] = channels[c].corner_gain();
+    for (std::size_t s = 0; s < fits.size() && estimate.measured_on[c] < 0; ++s)
+      if (fits[s].gain[c]) estimate.measured_on[c] = static_cast<int>(s);
+    estimate.measured[c] = estimate.measured_on[c] >= 0;
+    estimate.rings_used[c] = fits[static_cast<std::size_t>(std::max(estimate.measured_on[c], 0))].rings[c];
   }
-  if (!measured[1]) {
+  if (!estimate.measured[1]) {
     char text[160];
     std::snprintf(text, sizeof text, "too little of the surface across the image: green in %d usable rings, need %d "
                   "spanning r² %.2f", estimate.rings_used[1], options.min_bins, options.min_radius2_span);
     estimate.message = text;
     return estimate;
   }
-  // The lens's falloff is mostly the same in every channel; a channel the surface cannot show takes green's.
+  const double green = *fits[static_cast<std::size_t>(estimate.measured_on[1])].gain[1];
   Vignetting fitted;
-  std::string unmeasured;
-  for (std::size_t c = 0; c < 3; ++c) {
-    estimate.measured[c] = measured[c].has_value();
-    fitted.corner_gain[static_cast<Eigen::Index>(c)] = measured[c].value_or(*measured[1]);
-    if (!measured[c]) unmeasured += std::string(unmeasured.empty() ? "; " : ", ") + kChannelNames[c];
-  }
-  estimate.message = describe(fitted, estimate);
-  if (!unmeasured.empty()) estimate.message += unmeasured + " clipped on this surface, green's gain taken";
+  for (std::size_t c = 0; c < 3; ++c)
+    fitted.corner_gain[static_cast<Eigen::Index>(c)] =
+        estimate.measured[c] ? *fits[static_cast<std::size_t>(estimate.measured_on[c])].gain[c] : green;
+  estimate.message = describe(fitted, estimate, surfaces);
   if ((fitted.corner_gain < options.min_corner_gain).any() || (fitted.corner_gain > options.max_corner_gain).any()) {
     estimate.message = "refused, not a lens's falloff (the surface is not uniform?): " + estimate.message;
     return estimate;
@@ -149,6 +182,12 @@ VignettingEstimate estimate_vignetting(std::span<const YccImage> frames, std::sp
   estimate.ok = true;
   estimate.vignetting = fitted;
   return estimate;
+}
+
+VignettingEstimate estimate_vignetting(std::span<const YccImage> frames, std::span<const cv::Mat1b> masks,
+                                       const CameraResponseModel& camera, const VignettingEstimateOptions& options) {
+  const UniformSurface surface{"surface", frames, masks};
+  return estimate_vignetting(std::span(&surface, 1), camera, options);
 }
 
 VignettingCorrection::VignettingCorrection(const Vignetting& vignetting, const CameraResponseModel& camera,

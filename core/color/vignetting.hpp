@@ -30,7 +30,6 @@ double normalized_radius2(const cv::Size& size, int col, int row);
 
 struct VignettingEstimateOptions {
   int radius_bins = 8;                   // rings of equal width in r²
-  std::size_t min_pixels_per_bin = 200;  // a ring with fewer surface pixels is not used
   int min_bins = 4;                      // usable rings needed for a fit
   double min_radius2_span = 0.5;         // between the innermost and outermost usable ring
   // A lens darkens; an estimate outside this range is refused as the surface not being uniform.
@@ -39,22 +38,35 @@ struct VignettingEstimateOptions {
   std::string validation_error() const;  // empty when valid
 };
 
+// One uniform surface as the frames show it: the pixels its masks mark (255), mask f over frame f.
+struct UniformSurface {
+  std::string name;  // in the estimate's message, for the channels it measured
+  std::span<const YccImage> frames;
+  std::span<const cv::Mat1b> masks;
+  std::size_t min_pixels_per_ring = 200;  // a ring with fewer of the surface's pixels is not used
+};
+
 struct VignettingEstimate {
   bool ok = false;
   Vignetting vignetting;  // identity unless ok
   std::string message;    // what the fit found, or why there is none
-  std::size_t pixels = 0;              // of the surface, in rings with enough of it
-  std::array<int, 3> rings_used{};     // per channel: rings whose median that channel did not clip
-  std::array<bool, 3> measured{};      // per channel: fitted from the surface, else green's gain taken
+  std::size_t pixels = 0;              // of the surfaces, in rings with enough of them
+  std::array<int, 3> rings_used{};     // per channel: rings whose median that channel did not clip, on the surface
+                                       // that measured it (else on the first surface)
+  std::array<bool, 3> measured{};      // per channel: fitted on a surface, else green's gain taken
+  std::array<int, 3> measured_on{-1, -1, -1};  // per channel: the index of the surface it was fitted on, or -1
 };
 
-// Fits each channel's linear signal over the pixels `masks` mark (255; one uniform surface, e.g. the carpet) in
-// `frames`, ring by ring: a ring's median code per channel (robust to shadows and things standing on the
-// surface, and to clipping while less than half the ring is clipped), taken back through the camera's response,
-// then a weighted least-squares line in r². A ring whose median a channel clips is left out of that channel; a
-// channel left with too few rings takes green's gain (the lens's falloff is mostly common to all channels), and
-// without green there is no estimate.
-// Frames and masks must pair up and share one size (std::invalid_argument otherwise).
+// Fits each channel's linear signal over a surface's pixels, ring by ring: a ring's median code per channel
+// (robust to shadows and things standing on the surface, and to clipping while less than half the ring is
+// clipped), taken back through the camera's response, then a weighted least-squares line in r². A ring whose
+// median a channel clips is left out of that channel. Each channel is fitted on the first of `surfaces` that
+// spans enough rings of it (a green carpet's red is clipped at 0, the white lines' is not); a channel no surface
+// measures takes green's gain (the lens's falloff is mostly common to all channels), and without green there is
+// no estimate. Each surface's frames and masks must pair up, all of one size (std::invalid_argument otherwise).
+VignettingEstimate estimate_vignetting(std::span<const UniformSurface> surfaces, const CameraResponseModel& camera,
+                                       const VignettingEstimateOptions& options = {});
+// The same over one surface.
 VignettingEstimate estimate_vignetting(std::span<const YccImage> frames, std::span<const cv::Mat1b> masks,
                                        const CameraResponseModel& camera, const VignettingEstimateOptions& options = {});
 

@@ -138,10 +138,11 @@ class RobotLoop::Run final : public LearningObserver {
 
   void calibrate_camera() {
     if (!loop_.options_.calibrate_camera || !loop_.world_.start_pose || !description_.can_move) return;
+    const learning::CameraCalibrationOptions options;
     const learning::CameraCalibration calibration =
-        learning::calibrate_camera(camera_, loop_.world_.field, *loop_.world_.start_pose);
+        learning::calibrate_camera(camera_, loop_.world_.field, *loop_.world_.start_pose, options);
     if (calibration.estimate.ok) {
-      log(EventLevel::Info, "camera", "vignetting calibrated on the near carpet: " + calibration.estimate.message);
+      log(EventLevel::Info, "camera", "vignetting calibrated at the start pose: " + calibration.estimate.message);
     } else {
       log(EventLevel::Warning, "camera", "vignetting not calibrated, frames stay raw: " + calibration.estimate.message);
     }

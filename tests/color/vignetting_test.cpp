@@ -76,10 +76,37 @@ TEST(Vignetting, AChannelTheSurfaceClipsEverywhereTakesGreensGain) {
   ASSERT_TRUE(estimate.ok) << estimate.message;
   EXPECT_EQ(estimate.measured, (std::array<bool, 3>{false, true, true}));
   EXPECT_EQ(estimate.rings_used[0], 0);
-  EXPECT_NE(estimate.message.find("red clipped on this surface"), std::string::npos) << estimate.message;
+  EXPECT_NE(estimate.message.find("red clipped on every surface"), std::string::npos) << estimate.message;
   EXPECT_EQ(estimate.vignetting.corner_gain[0], estimate.vignetting.corner_gain[1]);
   EXPECT_NEAR(estimate.vignetting.corner_gain[1], 0.42, 0.02);
   EXPECT_NEAR(estimate.vignetting.corner_gain[2], 0.72, 0.02);
+}
+
+// A dim hall: the carpet's red and blue clip at 0 in most rings, its green does not. The lines, seen in patches
+// (a strip across the image per frame), measure what the carpet cannot; green stays the carpet's, the first surface.
+TEST(Vignetting, AChannelTheFirstSurfaceClipsIsMeasuredOnTheNext) {
+  const std::vector<YccImage> carpet_frames{uniform_surface({0.004, 0.05, 0.004}, ers7_lens(), 0.004, 10)};
+  const std::vector<cv::Mat1b> carpet_masks{cv::Mat1b(kSize, 255)};
+  std::vector<YccImage> line_frames;
+  std::vector<cv::Mat1b> line_masks;
+  for (int f = 0; f < 4; ++f) {
+    line_frames.push_back(uniform_surface({0.30, 0.28, 0.26}, ers7_lens(), 0.01, 11 + f));
+    cv::Mat1b strip(kSize, 0);
+    cv::line(strip, {0, 10 + 45 * f}, {207, 150 - 45 * f}, 255, 6);
+    line_masks.push_back(strip);
+  }
+  const std::vector<UniformSurface> surfaces{{"carpet", carpet_frames, carpet_masks},
+                                             {"lines", line_frames, line_masks, 30}};
+  const VignettingEstimate carpet_alone = estimate_vignetting(std::span(surfaces).first(1), kCamera);
+  ASSERT_TRUE(carpet_alone.ok) << carpet_alone.message;
+  ASSERT_EQ(carpet_alone.measured, (std::array<bool, 3>{false, true, false})) << carpet_alone.message;
+
+  const VignettingEstimate estimate = estimate_vignetting(surfaces, kCamera);
+  ASSERT_TRUE(estimate.ok) << estimate.message;
+  EXPECT_EQ(estimate.measured_on, (std::array<int, 3>{1, 0, 1})) << estimate.message;
+  EXPECT_NE(estimate.message.find("red on lines, green on carpet, blue on lines"), std::string::npos) << estimate.message;
+  EXPECT_EQ(estimate.vignetting.corner_gain[1], carpet_alone.vignetting.corner_gain[1]);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(estimate.vignetting.corner_gain[c], ers7_lens().corner_gain[c], 0.03) << c;
 }
 
 TEST(Vignetting, TheCorrectionMakesAUniformSurfaceUniform) {
@@ -149,6 +176,7 @@ TEST(Vignetting, BadInputIsRefusedByName) {
   EXPECT_THROW(estimate_vignetting(frames, no_masks, kCamera), std::invalid_argument);
   const std::vector<cv::Mat1b> small{cv::Mat1b(10, 10, 255)};
   EXPECT_THROW(estimate_vignetting(frames, small, kCamera), std::invalid_argument);
+  EXPECT_THROW(estimate_vignetting(std::span<const UniformSurface>(), kCamera), std::invalid_argument);
   VignettingEstimateOptions options;
   options.min_bins = 1;
   const std::vector<cv::Mat1b> masks{cv::Mat1b(kSize, 255)};

@@ -344,29 +344,42 @@ TEST(SimulatedLearning, AStartKnownOnlyByBeliefScansWhiteWithItsSpread) {
 }
 
 // The simulated camera's lens darkens red, green and blue to 0.30, 0.42 and 0.72 at the corners. From its start
-// pose the robot sees enough near carpet to measure that itself: green and blue, the carpet's strong channels,
-// within 0.03. The carpet's red is clipped at 0 by the camera's boost, so red takes green's gain.
-TEST(SimulatedLearning, TheStartPosesCarpetGivesTheCamerasFalloff) {
+// pose the robot sees enough near carpet to measure green and blue, the carpet's strong channels, within 0.03.
+// The carpet's red is clipped at 0 by the camera's boost: red is measured on the lines where the head sees enough
+// of them from the start, else it takes green's gain. In the dim hall (heldout-13) the carpet's blue clips too,
+// and the lines measure it.
+TEST(SimulatedLearning, TheStartPosesCarpetAndLinesGiveTheCamerasFalloff) {
   const Eigen::Array3d truth = sim::SensorOptions{}.corner_gain.array();
-  for (const char* file : {"/default.json", "/challenge-1.json", "/challenge-5.json"}) {
-    const scenario::Scenario scene = scenario::load_scenario(std::string(AUTOCOLOR_SCENARIO_DIR) + file);
-    for (std::size_t start : {std::size_t{0}, scene.start_poses.size() - 1}) {
-      sim::SimulatedRobotOptions robot_options;
-      robot_options.start_pose_index = start;
-      sim::SimulatedRobot legs(scene, robot_options);
-      agent::VignettingCorrectedRobot robot(legs);
-      const CameraCalibration calibration = calibrate_camera(robot, scene.field, scene.start_poses.at(start));
-      std::cout << file << " start " << start << ": " << calibration.estimate.message << " (" << calibration.frames
-                << " frames, " << calibration.robot_seconds << " s)\n";
-      ASSERT_TRUE(calibration.estimate.ok) << file << " start " << start << ": " << calibration.estimate.message;
-      ASSERT_TRUE(robot.correction().has_value());
-      const Eigen::Array3d& gain = calibration.estimate.vignetting.corner_gain;
-      EXPECT_FALSE(calibration.estimate.measured[0]);
-      EXPECT_EQ(gain[0], gain[1]);
-      EXPECT_NEAR(gain[1], truth[1], 0.03) << file << " start " << start;
-      EXPECT_NEAR(gain[2], truth[2], 0.03) << file << " start " << start;
-      EXPECT_LT(calibration.robot_seconds, 3.0);
+  struct Case {
+    const char* file;
+    std::size_t start;
+    std::array<int, 3> measured_on;  // 0 the carpet, 1 the lines, -1 green's gain taken
+  };
+  for (const Case& c : {Case{"/default.json", 0, {1, 0, 0}}, Case{"/default.json", 7, {-1, 0, 0}},
+                        Case{"/challenge-2.json", 3, {1, 0, 0}}, Case{"/heldout-13.json", 3, {1, 0, 1}},
+                        Case{"/heldout-13.json", 8, {1, 0, 1}}, Case{"/heldout-13.json", 9, {-1, 0, -1}}}) {
+    const scenario::Scenario scene = scenario::load_scenario(std::string(AUTOCOLOR_SCENARIO_DIR) + c.file);
+    sim::SimulatedRobotOptions robot_options;
+    robot_options.start_pose_index = c.start;
+    sim::SimulatedRobot legs(scene, robot_options);
+    agent::VignettingCorrectedRobot robot(legs);
+    const CameraCalibrationOptions options;
+    const CameraCalibration calibration =
+        calibrate_camera(robot, scene.field, scene.start_poses.at(c.start), options);
+    const std::string where = std::string(c.file) + " start " + std::to_string(c.start);
+    std::cout << where << ": " << calibration.estimate.message << " (" << calibration.frames << " frames, "
+              << calibration.line_views << " line views, " << calibration.robot_seconds << " s)\n";
+    ASSERT_TRUE(calibration.estimate.ok) << where << ": " << calibration.estimate.message;
+    ASSERT_TRUE(robot.correction().has_value());
+    EXPECT_EQ(calibration.estimate.measured_on, c.measured_on) << where;
+    const Eigen::Array3d& gain = calibration.estimate.vignetting.corner_gain;
+    for (int channel = 0; channel < 3; ++channel) {
+      if (c.measured_on[static_cast<std::size_t>(channel)] < 0)
+        EXPECT_EQ(gain[channel], gain[1]) << where << " channel " << channel;
+      else
+        EXPECT_NEAR(gain[channel], truth[channel], 0.03) << where << " channel " << channel;
     }
+    EXPECT_LT(calibration.robot_seconds, 8.0) << where;
   }
 }
 

@@ -79,7 +79,7 @@ test("an empty store: the robot learns its colors by itself, stores them, and ke
     // Before learning, the camera measured its lens's falloff (the simulated ERS-7's green falls to 0.42 at the corners).
     const camera = events.find((e) => e.source === "camera");
     assert.ok(camera, "the camera calibration is an event");
-    assert.match(camera.message, /vignetting calibrated on the near carpet: corner gain r [0-9.]+, g 0\.4[0-4]\d, b 0\.7\d/);
+    assert.match(camera.message, /vignetting calibrated at the start pose: corner gain r [0-9.]+, g 0\.4[0-4]\d, b 0\.7\d/);
     const plan = events.find((e) => e.source === "learning.plan");
     assert.match(plan.message, /structure-derived plan \(no trained planner models/);
 

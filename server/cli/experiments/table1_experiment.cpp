@@ -118,8 +118,9 @@ Execution execute(const scenario::Scenario& scenario, std::size_t start, const p
   Execution execution;
   const double started_s = robot.now();
   if (options.correct_vignetting) {
+    const learning::CameraCalibrationOptions calibration_options;
     const learning::CameraCalibration calibration =
-        learning::calibrate_camera(robot, scenario.field, scenario.start_poses.at(start));
+        learning::calibrate_camera(robot, scenario.field, scenario.start_poses.at(start), calibration_options);
     execution.run.camera = calibration.estimate.message;
     if (calibration.estimate.ok) execution.vignetting = calibration.estimate.vignetting;
   }
