@@ -311,16 +311,10 @@ class Session {
   // Where to look at `color` again on the objects `gaze` does not skip (review_view.hpp), predicted with the
   // tracker's present uncertainty; a pose facing an object looks at that object only.
   std::optional<ReviewCandidate> review_view(FieldColor color, const GazeOptions& gaze, std::span<const double> seen) const {
-    const ReviewPrediction predict = [&](const ReviewCandidate& candidate) -> std::optional<double> {
-      GazeOptions looked = gaze;
-      if (candidate.object >= 0)
-        for (int other = 0; other < static_cast<int>(field_.objects.size()); ++other)
-          if (other != candidate.object) looked.skipped_objects.push_back(other);
-      const std::optional<Gaze> predicted = choose_gaze(field_, intrinsics_, options_.head_geometry, candidate.pose,
-                                                         tracker_.uncertainty(), color, result_.colors,
-                                                         options_.extraction, looked);
-      if (!predicted || predicted->expected_samples < options_.review.min_expected_samples) return std::nullopt;
-      return sight_change(sight_bearing(field_, predicted->object, candidate.pose), seen);
+    const ReviewLookModel model{field_, intrinsics_, options_.head_geometry, tracker_.uncertainty(), color,
+                                result_.colors, options_.extraction, gaze};
+    const ReviewPrediction predict = [&](const ReviewCandidate& candidate) {
+      return predict_review_look(model, candidate, seen, options_.review.min_expected_samples);
     };
     return choose_review_view(
         review_candidates(field_, router_, tracker_.pose(), color, gaze.skipped_objects, seen, options_.review),

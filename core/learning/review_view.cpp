@@ -45,6 +45,19 @@ std::vector<ReviewCandidate> review_candidates(const world::FieldStructure& fiel
   return candidates;
 }
 
+std::optional<double> predict_review_look(const ReviewLookModel& model, const ReviewCandidate& candidate,
+                                          std::span<const double> seen, double min_expected_samples) {
+  GazeOptions looked = model.gaze;
+  if (candidate.object >= 0)
+    for (int other = 0; other < static_cast<int>(model.field.objects.size()); ++other)
+      if (other != candidate.object) looked.skipped_objects.push_back(other);
+  const std::optional<Gaze> predicted = choose_gaze(model.field, model.intrinsics, model.head_geometry, candidate.pose,
+                                                     model.uncertainty, model.color, model.known, model.extraction,
+                                                     looked);
+  if (!predicted || predicted->expected_samples < min_expected_samples) return std::nullopt;
+  return sight_change(sight_bearing(model.field, predicted->object, candidate.pose), seen);
+}
+
 std::optional<ReviewCandidate> choose_review_view(std::vector<ReviewCandidate> candidates,
                                                   const ReviewPrediction& predict, double sight_tolerance_rad) {
   // Those whose change is unknown are predicted all (the turns: a handful); the rest wait, most changed first.

@@ -15,6 +15,7 @@
 
 #include "core/color/label.hpp"
 #include "core/learning/appearance_review.hpp"
+#include "core/learning/gaze.hpp"
 #include "core/world/field.hpp"
 #include "core/world/pose.hpp"
 #include "core/world/route.hpp"
@@ -43,6 +44,25 @@ std::vector<ReviewCandidate> review_candidates(const world::FieldStructure& fiel
                                                const world::Pose2D& here, FieldColor color,
                                                std::span<const int> skipped_objects, std::span<const double> seen,
                                                const ReviewOptions& options);
+
+// What a candidate's look is predicted from: the structure and the camera, the pose's uncertainty, the color
+// and what is known, the extraction the look's frames will be sampled with, and the gaze's skipped objects.
+struct ReviewLookModel {
+  const world::FieldStructure& field;
+  const world::CameraIntrinsics& intrinsics;
+  const world::HeadGeometry& head_geometry;
+  PoseUncertainty uncertainty;
+  FieldColor color;
+  const LearnedColors& known;
+  const ExtractionOptions& extraction;
+  const GazeOptions& gaze;
+};
+
+// A candidate's look predicted by choose_gaze from its pose (a pose facing an object looks at that object only):
+// the sight change from `seen` of the object it shows, nothing when it is predicted fewer than
+// `min_expected_samples` samples.
+std::optional<double> predict_review_look(const ReviewLookModel& model, const ReviewCandidate& candidate,
+                                          std::span<const double> seen, double min_expected_samples);
 
 // A candidate's look predicted: the sight change of the object it would show enough of, nothing if none.
 using ReviewPrediction = std::function<std::optional<double>(const ReviewCandidate&)>;

@@ -38,14 +38,12 @@ struct ReviewFixture {
 
   std::optional<double> predict(const learning::ReviewCandidate& candidate) {
     ++predictions;
-    learning::GazeOptions gaze{.skipped_objects = learned_from};
-    if (candidate.object >= 0)
-      for (int other = 0; other < static_cast<int>(scene.field.objects.size()); ++other)
-        if (other != candidate.object) gaze.skipped_objects.push_back(other);
-    const std::optional<learning::Gaze> predicted =
-        learning::choose_gaze(scene.field, intrinsics, {}, candidate.pose, {40, 0.05}, world::FieldColor::Pink, known, {}, gaze);
-    if (!predicted || predicted->expected_samples < review.min_expected_samples) return std::nullopt;
-    return learning::sight_change(learning::sight_bearing(scene.field, predicted->object, candidate.pose), seen);
+    const learning::GazeOptions gaze{.skipped_objects = learned_from};
+    const learning::ExtractionOptions extraction;
+    const world::HeadGeometry head;
+    const learning::ReviewLookModel model{scene.field, intrinsics, head, {40, 0.05}, world::FieldColor::Pink,
+                                          known, extraction, gaze};
+    return learning::predict_review_look(model, candidate, seen, review.min_expected_samples);
   }
 };
 
