@@ -107,8 +107,9 @@ class Session {
   // Samples `color` in one frame into `samples`, keeping the outcome's counts. `standing`: the robot has not
   // moved from the start, so the pose is the start's and as sure as it, whatever the tracker's spread.
   // At a planned pose the same frame also gives white (the lines and poles seen from there) to the white pool.
-  void sample_frame(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples,
-                    const std::optional<SessionStart>& standing = std::nullopt) {
+  // Returns the frame's extraction of `color` (its samples are added to `samples` when it is accepted).
+  ExtractionResult sample_frame(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples,
+                                const std::optional<SessionStart>& standing = std::nullopt) {
     const agent::CameraFrame seen = frame();
     if (!outcome.scanned) review_learned_colors(seen);
     const BelievedView view{standing ? standing->pose : tracker_.pose(), seen.head,
@@ -120,13 +121,13 @@ class Session {
       if (white.ok() && std::max(white.margin_x_px, white.margin_y_px) <= options_.max_pooled_white_margin_px)
         white_pool_.insert(white_pool_.end(), white.samples.begin(), white.samples.end());
     }
-    const ExtractionResult extraction =
+    ExtractionResult extraction =
         extract_color_samples(field_, intrinsics_, view, seen.image, color, result_.colors.map(), options_.extraction);
     ++outcome.frames_looked;
     outcome.message = extraction.message;
     if (!extraction.ok()) {
       outcome.rejection = extraction.rejection;
-      return;
+      return extraction;
     }
     ++outcome.frames_accepted;
     outcome.anchored = outcome.anchored || extraction.anchored;
@@ -136,6 +137,7 @@ class Session {
       if (sights.empty()) sights.push_back(sight_bearing(field_, extraction.surface.object, view.body));
     }
     samples.insert(samples.end(), extraction.samples.begin(), extraction.samples.end());
+    return extraction;
   }
 
   void finish(StepOutcome& outcome, std::vector<cv::Vec3b>& samples) {
@@ -159,13 +161,19 @@ class Session {
     return outcome;
   }
 
-  void pan_scan(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples,
-                const std::optional<SessionStart>& standing) {
+  // Returns how many of the samples came from the lines.
+  std::size_t pan_scan(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples,
+                       const std::optional<SessionStart>& standing) {
+    std::size_t from_lines = 0;
     for (double tilt : options_.scan_tilts_rad)
       for (double pan : options_.scan_pans_rad) {
         settle_head({pan, tilt});
-        for (int i = 0; i < options_.frames_per_scan_pan; ++i) sample_frame(color, outcome, samples, standing);
+        for (int i = 0; i < options_.frames_per_scan_pan; ++i) {
+          const ExtractionResult extraction = sample_frame(color, outcome, samples, standing);
+          if (extraction.ok() && extraction.surface.kind == SurfaceKind::Line) from_lines += extraction.samples.size();
+        }
       }
+    return from_lines;
   }
 
   // Green from the carpet and white from the lines, panning the head at the start pose. White is placed as surely
@@ -175,16 +183,18 @@ class Session {
   // nothing known to register by) rejected the carpet or left it a few hundred pixels (daemon, two of five cases).
   // A start that shows no line near enough for white (all of them behind it, or too thin after the margin)
   // turns in place to where the structure puts the most and scans again: the turn keeps the position, and the
-  // view registration takes out the heading error the turn leaves.
+  // view registration takes out the heading error the turn leaves. What counts is the white of the lines, most of
+  // the field's white: under heldout-14's overhead floodlights a scan that saw only the beacons' poles (lit by the
+  // fill alone, a quarter of the light) learned a white that missed the clipped, bluish lines (recall 0.25).
   void scan(FieldColor color) {
     StepOutcome outcome = begin(color);
     outcome.scanned = true;
     std::vector<cv::Vec3b> samples;
     const SessionStart standing = color == FieldColor::Green ? SessionStart(start_.pose) : start_;
-    pan_scan(color, outcome, samples, standing);
+    std::size_t from_lines = pan_scan(color, outcome, samples, standing);
     outcome.believed_pose = standing.pose;
     outcome.uncertainty = standing.uncertainty;
-    if (color == FieldColor::White && samples.size() < options_.extraction.min_pixels) {
+    if (color == FieldColor::White && from_lines < options_.extraction.min_pixels) {
       const std::optional<double> heading =
           choose_line_scan_heading(field_, intrinsics_, options_.head_geometry, start_.pose, options_.scan_pans_rad,
                                    options_.scan_tilts_rad, options_.extraction.margin_px, options_.line_scan_headings);
@@ -195,22 +205,22 @@ class Session {
         const SessionStart turned(
             {start_.pose.x, start_.pose.y, tracker_.pose().theta},
             {std::max(start_.uncertainty.position_mm, options_.turned_position_sd_mm), tracker_.uncertainty().heading_rad});
-        pan_scan(color, outcome, samples, turned);
+        from_lines += pan_scan(color, outcome, samples, turned);
         outcome.believed_pose = turned.pose;
         outcome.uncertainty = turned.uncertainty;
       }
     }
     if (color == FieldColor::White) {
       white_pool_ = samples;
-      scanned_white_samples_ = samples.size();
+      scanned_line_white_samples_ = from_lines;
     }
     finish(outcome, samples);
   }
 
   // White seen from one pose covers too few of its looks (near and far lines, poles): when the start scan found
-  // little white, every planned pose adds its white to the pool and white is refitted on all of it. A scan with
-  // plenty of white (taken at the exact start pose) is kept: refits on pooled samples then only lost recall.
-  bool pools_white() const { return scanned_white_samples_ < options_.trusted_scanned_white_samples; }
+  // little white on the lines, every planned pose adds its white to the pool and white is refitted on all of it. A
+  // scan with plenty of it (taken at the exact start pose) is kept: refits on pooled samples then only lost recall.
+  bool pools_white() const { return scanned_line_white_samples_ < options_.trusted_scanned_white_samples; }
 
   void refit_white(std::size_t pooled_before) {
     if (white_pool_.size() > pooled_before && result_.colors.knows(FieldColor::White))
@@ -420,7 +430,7 @@ class Session {
   // Per label, the sight bearings (review_view.hpp) a planned color was seen from: its first look's, then each
   // closing look's.
   std::array<std::vector<double>, color::kFieldColorCount> sights_;
-  std::size_t scanned_white_samples_ = 0;
+  std::size_t scanned_line_white_samples_ = 0;
   std::size_t illumination_candidates_ = 0;  // frames offered to the illumination's sample so far
 };
 

@@ -109,12 +109,13 @@ struct SessionOptions {
   // Each planned pose's frames also add white (lines, poles) to the scanned white samples, and white is refitted
   // on them all, when the extraction needed at most this margin (the pose was known well there).
   int max_pooled_white_margin_px = 4;
-  // A start scan with at least this many white samples is kept as white's model and nothing is pooled (in the
-  // challenge configurations, scans of 1649 and 12253 samples gave 99.7-100% white recall on their own and
-  // 83-98% after pooled refits; scans of 139 and 412 gave 61-83% alone and 86-98% pooled).
+  // A start scan with at least this many white samples from the lines is kept as white's model and nothing is
+  // pooled (in the challenge configurations, scans of 1649 and 12253 samples gave 99.7-100% white recall on their
+  // own and 83-98% after pooled refits; scans of 139 and 412 gave 61-83% alone and 86-98% pooled).
   std::size_t trusted_scanned_white_samples = 1000;
-  // A start scan that gives too few white samples to learn white turns the body in place to the best of this many
-  // evenly spaced headings (by the lines the structure predicts the scan sees there) and scans again; 0 or 1: no turn.
+  // A start scan that gives too few white samples on the lines to learn white turns the body in place to the best
+  // of this many evenly spaced headings (by the lines the structure predicts the scan sees there) and scans again;
+  // 0 or 1: no turn.
   int line_scan_headings = 8;
   // That scan takes the position as the start's, this sure (a turn in place shuffles the feet a few mm), and the
   // tracker's heading with its spread (the view registration takes out the heading error).

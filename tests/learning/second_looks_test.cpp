@@ -108,5 +108,23 @@ TEST(SecondLooks, TheLookFromNearbyTakesEnoughSamplesNotTheMost) {
   EXPECT_GE(enough.recall, 0.9);
 }
 
+// heldout-14's floodlights light the lines fully (they clip to a bluish white) and the beacons' white poles by the
+// fill alone, a quarter of the light. From start 1 the scan sees no line near enough and 1725 samples of poles:
+// trusted as white (at 717cb43) they gave a white that missed the lines, recall 0.25 (Table I's seed, global plan).
+// What counts is the white of the lines: the scan turns to see them.
+TEST(WhiteScan, AScanThatSawOnlyThePolesTurnsForTheLines) {
+  const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-14.json");
+  const std::vector<LearningStep> plan = {{{1200, 900, world::deg_to_rad(-30)}, FieldColor::Yellow},
+                                          {{600, 1500, world::deg_to_rad(30)}, FieldColor::Pink},
+                                          {{0, 900, world::deg_to_rad(180)}, FieldColor::Blue}};
+  const PlanRun run = run_plan(scene, 1, 1012, plan, SessionOptions{}, FieldColor::White);
+  const StepOutcome& white = run.session.steps.at(1);
+  std::cout << "white: " << white.message << ", " << white.samples << " samples; recall " << run.recall << "\n";
+  ASSERT_EQ(white.color, FieldColor::White);
+  ASSERT_TRUE(white.learned);
+  EXPECT_NE(white.message.find("lines"), std::string::npos);
+  EXPECT_GE(run.recall, 0.9);
+}
+
 }  // namespace
 }  // namespace autocolor::learning
