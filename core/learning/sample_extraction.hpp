@@ -12,6 +12,7 @@
 
 #include <opencv2/core/mat.hpp>
 
+#include "core/color/camera_response.hpp"
 #include "core/color/color_map.hpp"
 #include "core/learning/structure_view.hpp"
 #include "core/world/camera.hpp"
@@ -76,6 +77,11 @@ struct ExtractionOptions {
   double max_shading_share = 0.65;
   double face_chroma_share = 0.1;
   double max_outlier_share = 0.25;  // more outliers than this share: TooSpread
+  // ...unless a channel is clipped at black in at least this share of the samples: then they are tested again as
+  // a surface at the camera's black level (internal::censored_spread, through the camera's response), whose
+  // noise above the clip the median and MAD take for outliers (heldout-13's dim carpet: 34-36% of it).
+  double min_censored_share = 0.25;
+  color::CameraResponse response;
   // Of the region after the margin, at least this share must not be other known colors, else TooSpread: the
   // pose or the registration put it on known surfaces.
   double min_unknown_share = 0.5;

@@ -1,9 +1,12 @@
 #include "core/learning/internal/sample_spread.hpp"
 
+#include <array>
+#include <iostream>
 #include <random>
 
 #include <gtest/gtest.h>
 
+#include "core/color/ycbcr.hpp"
 #include "tests/support/color_samples.hpp"
 
 namespace autocolor::learning::internal {
@@ -55,6 +58,44 @@ TEST(RobustSpread, FacesLitByDifferentMixesOfTwoLightsAreOneSurface) {
   EXPECT_GT(robust_spread(faces, 4, 0.65).outlier_share, 0.25);  // within reach along the line, not across it
   EXPECT_LT(robust_spread(faces, 4, 0.65, 0.1).outlier_share, 0.01);
   EXPECT_NEAR(robust_spread(mixture({138, 192, 27}, {128, 128, 128}, 300, rng), 4, 0.65, 0.1).outlier_share, 0.3, 0.01);
+}
+
+// A surface this camera sees at `linear` (per channel, after the boost) with Gaussian noise of `noise_sd` in linear
+// signal, clipped to [0, 1], through the sRGB curve and BT.601.
+std::vector<cv::Vec3b> seen_surface(const Eigen::Array3d& linear, double noise_sd, std::size_t count,
+                                    const color::CameraResponseModel& camera, std::mt19937_64& rng) {
+  std::normal_distribution<double> noise(0, noise_sd);
+  std::vector<cv::Vec3b> samples;
+  for (std::size_t i = 0; i < count; ++i) {
+    std::array<double, 3> code{};
+    for (int c = 0; c < 3; ++c) code[static_cast<std::size_t>(c)] = camera.encode(static_cast<float>(linear[c] + noise(rng)));
+    const color::Ycc ycc = color::rgb_to_ycc({code[0], code[1], code[2]});
+    samples.push_back({color::clamp_to_byte(ycc.y), color::clamp_to_byte(ycc.cb), color::clamp_to_byte(ycc.cr)});
+  }
+  return samples;
+}
+
+// A dim green carpet whose red and blue sit just below black: 63% of their samples clip at 0 and the rest
+// spread far up the sRGB toe, which the median and MAD call outliers. Taken as censored at the clip, the surface is
+// one surface again; a pink patch on it is still outliers.
+TEST(CensoredSpread, ASurfaceAtTheBlackClipIsOneSurfaceAndAnotherStaysOut) {
+  std::mt19937_64 rng(5);
+  const color::CameraResponseModel camera(color::CameraResponse{});
+  const std::vector<cv::Vec3b> carpet = seen_surface({-0.002, 0.02, -0.002}, 0.006, 2000, camera, rng);
+  const double robust_outliers = robust_spread(carpet, 4, 0.0).outlier_share;
+  const std::optional<RobustSpread> censored = censored_spread(carpet, 4, camera, 0.25);
+  ASSERT_TRUE(censored.has_value());
+  std::cout << "outliers " << robust_outliers << " by the MAD, " << censored->outlier_share << " censored\n";
+  EXPECT_GT(robust_outliers, 0.25);
+  EXPECT_LT(censored->outlier_share, 0.01);
+
+  std::vector<cv::Vec3b> with_pink = carpet;
+  const std::vector<cv::Vec3b> pink = seen_surface({0.12, 0.03, 0.06}, 0.005, 400, camera, rng);
+  with_pink.insert(with_pink.end(), pink.begin(), pink.end());
+  EXPECT_NEAR(censored_spread(with_pink, 4, camera, 0.25)->outlier_share, 400.0 / 2400, 0.01);
+
+  // Nothing at the clip: no censored test.
+  EXPECT_FALSE(censored_spread(seen_surface({0.2, 0.3, 0.1}, 0.005, 500, camera, rng), 4, camera, 0.25).has_value());
 }
 
 }  // namespace

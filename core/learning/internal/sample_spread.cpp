@@ -4,11 +4,14 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <numbers>
 #include <tuple>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "core/color/ycbcr.hpp"
 
 namespace autocolor::learning::internal {
 
@@ -23,11 +26,34 @@ double median_of(std::vector<double>& values) {
 constexpr double kMadToSd = 1.4826;
 constexpr double kMinSd = 1.0;
 
-// The median of `values` and 1.4826 · their MAD (floored); reorders `values`.
-std::pair<double, double> median_and_sd(std::vector<double>& values) {
+// The median of `values` and 1.4826 · their MAD, at least `min_sd`; reorders `values`.
+std::pair<double, double> median_and_sd(std::vector<double>& values, double min_sd = kMinSd) {
   const double median = median_of(values);
   for (double& value : values) value = std::abs(value - median);
-  return {median, std::max(kMinSd, kMadToSd * median_of(values))};
+  return {median, std::max(min_sd, kMadToSd * median_of(values))};
+}
+
+// Per YCbCr channel, the samples' median and robust sd.
+void set_ycc_spread(std::span<const cv::Vec3b> samples, RobustSpread& spread) {
+  std::vector<double> values(samples.size());
+  for (int channel = 0; channel < 3; ++channel) {
+    for (std::size_t i = 0; i < samples.size(); ++i) values[i] = samples[i][channel];
+    std::tie(spread.median[channel], spread.sd[channel]) = median_and_sd(values);
+  }
+}
+
+// The standard normal's quantile: Newton's method on its distribution function, from 0 (p in (0, 1)).
+double standard_normal_quantile(double p) {
+  assert(p > 0 && p < 1);
+  double z = 0;
+  for (int step = 0; step < 50; ++step) {
+    const double cdf = 0.5 * std::erfc(-z / std::numbers::sqrt2);
+    const double density = std::exp(-0.5 * z * z) / std::sqrt(2 * std::numbers::pi);
+    const double next = std::clamp(z - (cdf - p) / density, z - 1.0, z + 1.0);
+    if (std::abs(next - z) < 1e-10) return next;
+    z = next;
+  }
+  return z;
 }
 }  // namespace
 
@@ -36,11 +62,7 @@ RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sd
   assert(!samples.empty());
   RobustSpread spread;
   const std::size_t n = samples.size();
-  std::vector<double> values(n);
-  for (int channel = 0; channel < 3; ++channel) {
-    for (std::size_t i = 0; i < n; ++i) values[i] = samples[i][channel];
-    std::tie(spread.median[channel], spread.sd[channel]) = median_and_sd(values);
-  }
+  set_ycc_spread(samples, spread);
 
   const Eigen::Vector3d median(spread.median[0], spread.median[1], spread.median[2]);
   const Eigen::Vector3d from_black = median - Eigen::Vector3d(0, 128, 128);
@@ -71,6 +93,77 @@ RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sd
     for (std::size_t c = 0; c < 3; ++c)
       inlier = inlier && std::abs(across[c][i] - across_spread[c].first) <=
                              std::max(outlier_sds * across_spread[c].second, across_reach);
+    if (inlier) spread.inliers.push_back(samples[i]);
+  }
+  spread.outlier_share = 1.0 - static_cast<double>(spread.inliers.size()) / static_cast<double>(n);
+  return spread;
+}
+
+std::optional<RobustSpread> censored_spread(std::span<const cv::Vec3b> samples, double outlier_sds,
+                                            const color::CameraResponseModel& camera, double min_censored_share) {
+  assert(!samples.empty());
+  const std::size_t n = samples.size();
+  const double clip_code = color::CameraResponseModel::kClipMarginCodes;
+  std::array<std::vector<double>, 3> linear;
+  std::array<std::vector<bool>, 3> clipped;
+  std::array<std::size_t, 3> clipped_count{};
+  for (std::size_t c = 0; c < 3; ++c) {
+    linear[c].resize(n);
+    clipped[c].resize(n);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const color::Rgb rgb = color::ycc_to_rgb({static_cast<double>(samples[i][0]), static_cast<double>(samples[i][1]),
+                                              static_cast<double>(samples[i][2])});
+    const std::array<double, 3> codes{rgb.r, rgb.g, rgb.b};
+    for (std::size_t c = 0; c < 3; ++c) {
+      linear[c][i] = camera.decode(static_cast<float>(codes[c]));
+      clipped[c][i] = codes[c] <= clip_code;
+      clipped_count[c] += clipped[c][i];
+    }
+  }
+  const auto censored = [&](std::size_t c) {
+    return static_cast<double>(clipped_count[c]) >= min_censored_share * static_cast<double>(n);
+  };
+  if (!censored(0) && !censored(1) && !censored(2)) return std::nullopt;
+
+  // Per channel the reach [low, high] of an inlier's linear signal; a channel too clipped to measure keeps only
+  // its clipped samples.
+  constexpr std::size_t kMinAboveClip = 10;
+  std::array<double, 3> low{}, high{};
+  std::array<bool, 3> clipped_only{};
+  const double clip_level = camera.decode(static_cast<float>(clip_code));
+  for (std::size_t c = 0; c < 3; ++c) {
+    if (!censored(c)) {
+      std::vector<double> values = linear[c];
+      // One code step at black, so a flat channel keeps its neighbours.
+      const auto [median, sd] = median_and_sd(values, camera.decode(1.0f) - camera.decode(0.0f));
+      low[c] = median - outlier_sds * sd;
+      high[c] = median + outlier_sds * sd;
+      continue;
+    }
+    std::vector<double> above;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!clipped[c][i]) above.push_back(linear[c][i]);
+    if (above.size() < kMinAboveClip) {
+      clipped_only[c] = true;
+      continue;
+    }
+    // P(x <= clip) = p and the median of the samples above it is the (1 + p) / 2 quantile.
+    const double p = static_cast<double>(clipped_count[c]) / static_cast<double>(n);
+    const double z_clip = standard_normal_quantile(p), z_above = standard_normal_quantile(0.5 * (1 + p));
+    const double sd = std::max(0.0, median_of(above) - clip_level) / (z_above - z_clip);
+    const double mean = clip_level - sd * z_clip;
+    low[c] = mean - outlier_sds * sd;
+    high[c] = mean + outlier_sds * sd;
+  }
+
+  RobustSpread spread;
+  set_ycc_spread(samples, spread);
+  spread.inliers.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    bool inlier = true;
+    for (std::size_t c = 0; c < 3 && inlier; ++c)
+      inlier = clipped_only[c] ? clipped[c][i] : (clipped[c][i] || linear[c][i] >= low[c]) && linear[c][i] <= high[c];
     if (inlier) spread.inliers.push_back(samples[i]);
   }
   spread.outlier_share = 1.0 - static_cast<double>(spread.inliers.size()) / static_cast<double>(n);

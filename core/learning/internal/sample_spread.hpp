@@ -2,10 +2,13 @@
 // Whether a set of pixels can come from one surface: a robust (median, MAD) spread per channel, and the
 // samples left once the outliers far from the median are dropped.
 
+#include <optional>
 #include <span>
 #include <vector>
 
 #include <opencv2/core/matx.hpp>
+
+#include "core/color/camera_response.hpp"
 
 namespace autocolor::learning::internal {
 
@@ -25,5 +28,16 @@ struct RobustSpread {
 // different mixes of two lights turn a little in hue.
 RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sds, double shading_share,
                            double face_chroma_share = 0);
+
+// A surface at the camera's black level in a channel (heldout-13's carpet at 180 lux, its red and blue): that
+// channel's noise piles up at the clip and spreads far above it through the sRGB curve's toe (Cb 111-114 for 70% of
+// the carpet's pixels, 115-135 for the rest), which a median and MAD take for outliers. Per RGB channel, in
+// linear signal (the sRGB curve undone), a channel clipped at black in at least `min_censored_share` of the
+// samples is taken as a normal censored at the clip: its mean and sd from the clipped share and the median of the
+// samples above the clip. An inlier lies within `outlier_sds` sds of the mean in every channel (of the median,
+// by the MAD, in a channel that is not censored; a channel with fewer than 10 samples above the clip keeps only
+// its clipped ones). `median` and `sd` are robust_spread's, in YCbCr. Nothing when no channel is censored so.
+std::optional<RobustSpread> censored_spread(std::span<const cv::Vec3b> samples, double outlier_sds,
+                                            const color::CameraResponseModel& camera, double min_censored_share);
 
 }  // namespace autocolor::learning::internal
