@@ -47,6 +47,7 @@ std::string ExtractionOptions::validation_error() const {
   if (!(face_chroma_share >= 0)) return "face_chroma_share must be >= 0";
   if (!(max_outlier_share >= 0 && max_outlier_share < 1)) return "max_outlier_share must be in [0, 1)";
   if (!(min_censored_share > 0 && min_censored_share <= 1)) return "min_censored_share must be in (0, 1]";
+  if (!(max_censored_luma >= 0)) return "max_censored_luma must be >= 0";
   if (std::string error = response.validation_error(); !error.empty()) return "response: " + error;
   if (!(min_unknown_share >= 0 && min_unknown_share <= 1)) return "min_unknown_share must be in [0, 1]";
   return {};
@@ -406,7 +407,7 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
   internal::RobustSpread spread =
       box_faces ? internal::robust_spread(samples, options.outlier_sds, options.max_shading_share, options.face_chroma_share)
                 : internal::robust_spread(samples, options.outlier_sds, 0.0);
-  if (spread.outlier_share > options.max_outlier_share)
+  if (spread.outlier_share > options.max_outlier_share && spread.median[0] <= options.max_censored_luma)
     if (std::optional<internal::RobustSpread> censored = internal::censored_spread(
             samples, options.outlier_sds, color::CameraResponseModel(options.response), options.min_censored_share)) {
       message << "; " << 100 * spread.outlier_share << "% outliers, tested as a surface at black";

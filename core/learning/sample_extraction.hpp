@@ -77,9 +77,13 @@ struct ExtractionOptions {
   double max_shading_share = 0.65;
   double face_chroma_share = 0.1;
   double max_outlier_share = 0.25;  // more outliers than this share: TooSpread
-  // ...unless a channel is clipped at black in at least this share of the samples: then they are tested again as
-  // a surface at the camera's black level (internal::censored_spread, through the camera's response), whose
-  // noise above the clip the median and MAD take for outliers (heldout-13's dim carpet: 34-36% of it).
+  // ...unless the surface is dark (median Y at most max_censored_luma) and a channel is clipped at black in at
+  // least min_censored_share of the samples: then they are tested again as a surface at the camera's black level
+  // (internal::censored_spread, through the camera's response), whose noise above the clip the median and MAD
+  // take for outliers (heldout-13's dim carpet, Y 25: 34-36% of it). A bright yellow's blue is clipped too, but
+  // there the robust test's hue keeps a touching box out (27-47% of a goal's stretched own blob), which the
+  // censored test per channel does not.
+  double max_censored_luma = 64;
   double min_censored_share = 0.25;
   color::CameraResponse response;
   // Of the region after the margin, at least this share must not be other known colors, else TooSpread: the

@@ -315,7 +315,11 @@ TEST(SimulatedLearning, AStartKnownOnlyByBeliefScansWhiteWithItsSpread) {
     sim::SimulatedRobot robot(scene, robot_options);
     std::mt19937_64 rng(3), filter_rng(4);
     KnownColorTracker tracker(robot, scene.field, filter_rng);
-    const SessionResult result = run_learning_session(robot, scene.field, start, {}, tracker, SessionOptions{}, rng);
+    // The scan stays where it is: with the turn for the lines (white's scan counts the lines' samples, and from
+    // here it saw only the pole) the misplaced pole no longer decides white, and the failure would not show.
+    SessionOptions options;
+    options.line_scan_headings = 0;
+    const SessionResult result = run_learning_session(robot, scene.field, start, {}, tracker, options, rng);
     EXPECT_TRUE(result.steps.at(1).learned) << result.steps.at(1).message;
     const color::ColorMap* map = result.colors.map();
     if (!map) return WhiteScore{0, 1};
