@@ -115,14 +115,13 @@ std::string describe(const Vignetting& vignetting, const VignettingEstimate& est
   std::snprintf(text, sizeof text, "corner gain r %.3f, g %.3f, b %.3f from %zu pixels (rings used %d, %d, %d)",
                 vignetting.corner_gain[0], vignetting.corner_gain[1], vignetting.corner_gain[2], estimate.pixels,
                 estimate.rings_used[0], estimate.rings_used[1], estimate.rings_used[2]);
-  std::string described = text, unmeasured;
+  std::string described = text, measured, unmeasured;
   for (std::size_t c = 0; c < 3; ++c) {
-    if (estimate.measured_on[c] < 0)
-      unmeasured += std::string(unmeasured.empty() ? "" : ", ") + kChannelNames[c];
-    else if (surfaces.size() > 1)
-      described += std::string(c == 0 ? "; " : ", ") + kChannelNames[c] + " on " +
-                   surfaces[static_cast<std::size_t>(estimate.measured_on[c])].name;
+    std::string& list = estimate.measured_on[c] < 0 ? unmeasured : measured;
+    list += std::string(list.empty() ? "" : ", ") + kChannelNames[c];
+    if (estimate.measured_on[c] >= 0) list += " on " + surfaces[static_cast<std::size_t>(estimate.measured_on[c])].name;
   }
+  if (surfaces.size() > 1 && !measured.empty()) described += "; " + measured;
   if (!unmeasured.empty()) described += "; " + unmeasured + " clipped on every surface, green's gain taken";
   return described;
 }
@@ -152,17 +151,17 @@ VignettingEstimate estimate_vignetting(std::span<const UniformSurface> surfaces,
   for (const UniformSurface& surface : surfaces)
     if (!surface.frames.empty() && !size) size = surface.frames.front().size();
   std::vector<SurfaceFit> fits;
-  for (const UniformSurface& surface : surfaces) fits.push_back(fit_surface(surface, size.value_or(cv::Size()), camera, options));
+  for (const UniformSurface& surface : surfaces)
+    fits.push_back(fit_surface(surface, size.value_or(cv::Size()), camera, options));
 
   VignettingEstimate estimate;
   for (const SurfaceFit& fit : fits) estimate.pixels += fit.pixels;
   for (std::size_t c = 0; c < 3; ++c) {
     for (std::size_t s = 0; s < fits.size() && estimate.measured_on[c] < 0; ++s)
       if (fits[s].gain[c]) estimate.measured_on[c] = static_cast<int>(s);
-    estimate.measured[c] = estimate.measured_on[c] >= 0;
     estimate.rings_used[c] = fits[static_cast<std::size_t>(std::max(estimate.measured_on[c], 0))].rings[c];
   }
-  if (!estimate.measured[1]) {
+  if (!estimate.measured(1)) {
     char text[160];
     std::snprintf(text, sizeof text, "too little of the surface across the image: green in %d usable rings, need %d "
                   "spanning r² %.2f", estimate.rings_used[1], options.min_bins, options.min_radius2_span);
@@ -173,7 +172,7 @@ VignettingEstimate estimate_vignetting(std::span<const UniformSurface> surfaces,
   Vignetting fitted;
   for (std::size_t c = 0; c < 3; ++c)
     fitted.corner_gain[static_cast<Eigen::Index>(c)] =
-        estimate.measured[c] ? *fits[static_cast<std::size_t>(estimate.measured_on[c])].gain[c] : green;
+        estimate.measured(static_cast<int>(c)) ? *fits[static_cast<std::size_t>(estimate.measured_on[c])].gain[c] : green;
   estimate.message = describe(fitted, estimate, surfaces);
   if ((fitted.corner_gain < options.min_corner_gain).any() || (fitted.corner_gain > options.max_corner_gain).any()) {
     estimate.message = "refused, not a lens's falloff (the surface is not uniform?): " + estimate.message;

@@ -53,8 +53,10 @@ struct VignettingEstimate {
   std::size_t pixels = 0;              // of the surfaces, in rings with enough of them
   std::array<int, 3> rings_used{};     // per channel: rings whose median that channel did not clip, on the surface
                                        // that measured it (else on the first surface)
-  std::array<bool, 3> measured{};      // per channel: fitted on a surface, else green's gain taken
-  std::array<int, 3> measured_on{-1, -1, -1};  // per channel: the index of the surface it was fitted on, or -1
+  // Per channel: the index of the surface it was fitted on, or -1 when green's gain was taken.
+  std::array<int, 3> measured_on{-1, -1, -1};
+
+  bool measured(int channel) const { return measured_on[static_cast<std::size_t>(channel)] >= 0; }
 };
 
 // Fits each channel's linear signal over a surface's pixels, ring by ring: a ring's median code per channel

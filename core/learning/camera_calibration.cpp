@@ -59,7 +59,7 @@ CameraCalibration calibrate_camera(agent::VignettingCorrectedRobot& robot, const
   color::VignettingEstimate estimate = color::estimate_vignetting(surfaces, camera, options.estimate);
 
   SurfaceViews lines;
-  if (!(estimate.measured[0] && estimate.measured[1] && estimate.measured[2])) {
+  if (!(estimate.measured(0) && estimate.measured(1) && estimate.measured(2))) {
     for (double tilt : options.line_tilts_rad) {
       agent::HeadLook look = options.look;
       look.tilt_rad = tilt;

@@ -74,7 +74,7 @@ TEST(Vignetting, AChannelTheSurfaceClipsEverywhereTakesGreensGain) {
   const std::vector<cv::Mat1b> masks{cv::Mat1b(kSize, 255)};
   const VignettingEstimate estimate = estimate_vignetting(frames, masks, kCamera);
   ASSERT_TRUE(estimate.ok) << estimate.message;
-  EXPECT_EQ(estimate.measured, (std::array<bool, 3>{false, true, true}));
+  EXPECT_EQ(estimate.measured_on, (std::array<int, 3>{-1, 0, 0}));
   EXPECT_EQ(estimate.rings_used[0], 0);
   EXPECT_NE(estimate.message.find("red clipped on every surface"), std::string::npos) << estimate.message;
   EXPECT_EQ(estimate.vignetting.corner_gain[0], estimate.vignetting.corner_gain[1]);
@@ -99,7 +99,7 @@ TEST(Vignetting, AChannelTheFirstSurfaceClipsIsMeasuredOnTheNext) {
                                              {"lines", line_frames, line_masks, 30}};
   const VignettingEstimate carpet_alone = estimate_vignetting(std::span(surfaces).first(1), kCamera);
   ASSERT_TRUE(carpet_alone.ok) << carpet_alone.message;
-  ASSERT_EQ(carpet_alone.measured, (std::array<bool, 3>{false, true, false})) << carpet_alone.message;
+  ASSERT_EQ(carpet_alone.measured_on, (std::array<int, 3>{-1, 0, -1})) << carpet_alone.message;
 
   const VignettingEstimate estimate = estimate_vignetting(surfaces, kCamera);
   ASSERT_TRUE(estimate.ok) << estimate.message;
