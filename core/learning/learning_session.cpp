@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <variant>
 
+#include "core/learning/internal/view_pool.hpp"
 #include "core/learning/review_view.hpp"
 
 namespace autocolor::learning {
@@ -108,7 +109,7 @@ class Session {
   // moved from the start, so the pose is the start's and as sure as it, whatever the tracker's spread.
   // At a planned pose the same frame also gives white (the lines and poles seen from there) to the white pool.
   // Returns the frame's extraction of `color` (its samples are added to `samples` when it is accepted).
-  ExtractionResult sample_frame(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples,
+  ExtractionResult sample_frame(FieldColor color, StepOutcome& outcome, internal::ViewPool& samples,
                                 const std::optional<SessionStart>& standing = std::nullopt) {
     const agent::CameraFrame seen = frame();
     if (!outcome.scanned) review_learned_colors(seen);
@@ -119,7 +120,7 @@ class Session {
                                                            result_.colors.map(), options_.extraction);
       // Only from a well-registered view: a white region misplaced by pose error would teach white the carpet.
       if (white.ok() && std::max(white.margin_x_px, white.margin_y_px) <= options_.max_pooled_white_margin_px)
-        white_pool_.insert(white_pool_.end(), white.samples.begin(), white.samples.end());
+        white_pool_.add(white.samples);
     }
     ExtractionResult extraction =
         extract_color_samples(field_, intrinsics_, view, seen.image, color, result_.colors.map(), options_.extraction);
@@ -136,17 +137,26 @@ class Session {
       std::vector<double>& sights = sights_[color::label_of(color)];
       if (sights.empty()) sights.push_back(sight_bearing(field_, extraction.surface.object, view.body));
     }
-    samples.insert(samples.end(), extraction.samples.begin(), extraction.samples.end());
+    samples.add(extraction.samples);
     return extraction;
   }
 
-  void finish(StepOutcome& outcome, std::vector<cv::Vec3b>& samples) {
-    if (outcome.frames_accepted > 0 && samples.size() >= options_.extraction.min_pixels) {
-      const color::ModelChoice& choice = result_.colors.learn(outcome.color, samples, rng_);
+  // The samples of the views that agree (agreeing_views): a view registered onto another surface is dropped.
+  internal::AgreedSamples agreeing(const internal::ViewPool& pool) const {
+    return pool.agreeing(options_.extraction.outlier_sds, options_.extraction.max_shading_share,
+                         options_.extraction.face_chroma_share);
+  }
+
+  void finish(StepOutcome& outcome, const internal::ViewPool& pool) {
+    internal::AgreedSamples agreed = agreeing(pool);
+    if (agreed.dropped_views > 0)
+      outcome.message += "; " + std::to_string(agreed.dropped_views) + " view(s) unlike the others dropped";
+    if (outcome.frames_accepted > 0 && agreed.samples.size() >= options_.extraction.min_pixels) {
+      const color::ModelChoice& choice = result_.colors.learn(outcome.color, agreed.samples, rng_);
       outcome.learned = true;
-      outcome.samples = samples.size();
+      outcome.samples = agreed.samples.size();
       outcome.model = std::holds_alternative<color::GaussianModel>(choice.model) ? "gaussian" : "histogram";
-      if (!outcome.scanned) appearances_[color::label_of(outcome.color)] = {samples};
+      if (!outcome.scanned) appearances_[color::label_of(outcome.color)] = {std::move(agreed.samples)};
     }
     outcome.finished_s = robot_.now();
     result_.steps.push_back(outcome);
@@ -162,7 +172,7 @@ class Session {
   }
 
   // Returns how many of the samples came from the lines.
-  std::size_t pan_scan(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples,
+  std::size_t pan_scan(FieldColor color, StepOutcome& outcome, internal::ViewPool& samples,
                        const std::optional<SessionStart>& standing) {
     std::size_t from_lines = 0;
     for (double tilt : options_.scan_tilts_rad)
@@ -189,7 +199,7 @@ class Session {
   void scan(FieldColor color) {
     StepOutcome outcome = begin(color);
     outcome.scanned = true;
-    std::vector<cv::Vec3b> samples;
+    internal::ViewPool samples;
     const SessionStart standing = color == FieldColor::Green ? SessionStart(start_.pose) : start_;
     std::size_t from_lines = pan_scan(color, outcome, samples, standing);
     outcome.believed_pose = standing.pose;
@@ -223,8 +233,10 @@ class Session {
   bool pools_white() const { return scanned_line_white_samples_ < options_.trusted_scanned_white_samples; }
 
   void refit_white(std::size_t pooled_before) {
-    if (white_pool_.size() > pooled_before && result_.colors.knows(FieldColor::White))
-      result_.colors.learn(FieldColor::White, white_pool_, rng_);
+    if (white_pool_.sample_count() > pooled_before && result_.colors.knows(FieldColor::White)) {
+      const internal::AgreedSamples agreed = agreeing(white_pool_);
+      result_.colors.learn(FieldColor::White, agreed.samples, rng_);
+    }
   }
 
   void walk_to(const world::Pose2D& target) {
@@ -353,8 +365,8 @@ class Session {
   // Looks for `color` from where the robot stands until it has enough samples: a look whose every frame was
   // rejected was taken from a wrong belief (a known band not where it was predicted), so it looks around once
   // more, so the tracker corrects it, and looks again.
-  void look_for(FieldColor color, StepOutcome& outcome, std::vector<cv::Vec3b>& samples) {
-    for (int look = 0; look <= options_.max_relooks && samples.size() < options_.extraction.min_pixels; ++look) {
+  void look_for(FieldColor color, StepOutcome& outcome, internal::ViewPool& samples) {
+    for (int look = 0; look <= options_.max_relooks && samples.sample_count() < options_.extraction.min_pixels; ++look) {
       if (look > 0) look_around();
       const std::optional<Gaze> gaze = choose_gaze(field_, intrinsics_, options_.head_geometry, tracker_.pose(),
                                                    tracker_.uncertainty(), color, result_.colors, options_.extraction,
@@ -398,10 +410,10 @@ class Session {
     StepOutcome outcome = begin(step.color);
     outcome.target = step.target;
     go_to(step.target);
-    std::vector<cv::Vec3b> samples;
-    const std::size_t pooled_before = white_pool_.size();
+    internal::ViewPool samples;
+    const std::size_t pooled_before = white_pool_.sample_count();
     look_for(step.color, outcome, samples);
-    for (int move = 0; move < options_.max_repositions && samples.size() < options_.extraction.min_pixels; ++move) {
+    for (int move = 0; move < options_.max_repositions && samples.sample_count() < options_.extraction.min_pixels; ++move) {
       const std::optional<world::Pose2D> nearby = nearby_view(step.target, step.color);
       if (!nearby) break;
       go_to(*nearby);
@@ -423,7 +435,7 @@ class Session {
   const StepCallback& on_step_;
   SessionResult result_;
   SessionStart start_{world::Pose2D{}};
-  std::vector<cv::Vec3b> white_pool_;
+  internal::ViewPool white_pool_;
   // Per label, the samples of each appearance of a planned color, its first look's first.
   std::array<std::vector<std::vector<cv::Vec3b>>, color::kFieldColorCount> appearances_;
   std::array<std::set<int>, color::kFieldColorCount> learned_from_;  // per label, the objects its looks sampled

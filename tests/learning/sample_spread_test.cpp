@@ -1,5 +1,6 @@
 #include "core/learning/internal/sample_spread.hpp"
 
+#include <algorithm>
 #include <array>
 #include <iostream>
 #include <random>
@@ -96,6 +97,25 @@ TEST(CensoredSpread, ASurfaceAtTheBlackClipIsOneSurfaceAndAnotherStaysOut) {
 
   // Nothing at the clip: no censored test.
   EXPECT_FALSE(censored_spread(seen_surface({0.2, 0.3, 0.1}, 0.005, 500, camera, rng), 4, camera, 0.25).has_value());
+}
+
+// Challenge-5's start scan, turned for the lines: fourteen views of white, lines near and far and a pole (Y 140-212,
+// a few levels apart in chroma), and one view whose line region had slid onto the yellow goal behind the line: 102
+// yellow samples, one surface alone, 3% of the pool. The pool drops that view and keeps every white one.
+TEST(AgreeingViews, AViewOfAnotherSurfaceIsDroppedFromThePool) {
+  std::mt19937_64 rng(6);
+  std::vector<std::vector<cv::Vec3b>> views;
+  const std::array<Eigen::Vector3d, 7> whites = {{{196, 136, 122}, {208, 130, 126}, {171, 148, 115}, {204, 132, 125},
+                                                  {174, 146, 116}, {140, 132, 125}, {212, 127, 127}}};
+  for (const Eigen::Vector3d& white : whites)
+    for (int frame = 0; frame < 2; ++frame) views.push_back(testing::gaussian_pixels(white, testing::isotropic(3.0), 250, rng));
+  views.push_back(testing::gaussian_pixels({102, 71, 143}, testing::isotropic(1.5), 102, rng));
+  const std::size_t yellow = views.size() - 1;
+  const std::vector<std::size_t> kept = agreeing_views(views, 4, 0.65, 0.1);
+  ASSERT_EQ(kept.size(), whites.size() * 2);
+  for (std::size_t i = 0; i < kept.size(); ++i) EXPECT_EQ(kept[i], i);
+  EXPECT_EQ(std::find(kept.begin(), kept.end(), yellow), kept.end());
+  EXPECT_TRUE(agreeing_views(std::vector<std::vector<cv::Vec3b>>{}, 4, 0.65, 0.1).empty());
 }
 
 }  // namespace

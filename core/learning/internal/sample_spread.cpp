@@ -57,46 +57,86 @@ double standard_normal_quantile(double p) {
 }
 }  // namespace
 
+namespace {
+// robust_spread's reach around a set's median (see the header), built once from the set.
+class SurfaceReach {
+ public:
+  SurfaceReach(std::span<const cv::Vec3b> samples, const cv::Vec3d& median, double outlier_sds, double shading_share,
+               double face_chroma_share)
+      : median_(median[0], median[1], median[2]) {
+    const Eigen::Vector3d from_black = median_ - Eigen::Vector3d(0, 128, 128);
+    line_ = from_black.norm() >= 1 ? Eigen::Vector3d(from_black.normalized()) : Eigen::Vector3d::UnitX();
+    const std::size_t n = samples.size();
+    std::vector<double> along(n);
+    std::array<std::vector<double>, 3> across;
+    for (auto& channel : across) channel.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto [offset_along, rest] = split(Eigen::Vector3d(samples[i][0], samples[i][1], samples[i][2]));
+      along[i] = offset_along;
+      for (std::size_t c = 0; c < 3; ++c) across[c][i] = rest[static_cast<Eigen::Index>(c)];
+    }
+    double along_sd = 0;
+    std::tie(along_centre_, along_sd) = median_and_sd(along);
+    along_reach_ = std::max(2 * outlier_sds * along_sd, shading_share * from_black.norm());
+    const double chroma_reach = face_chroma_share * from_black.tail<2>().norm();
+    for (std::size_t c = 0; c < 3; ++c) {
+      const auto [centre, sd] = median_and_sd(across[c]);
+      across_centre_[c] = centre;
+      across_reach_[c] = std::max(outlier_sds * sd, chroma_reach);
+    }
+  }
+
+  bool reaches(const Eigen::Vector3d& pixel) const {
+    const auto [along, rest] = split(pixel);
+    bool inside = std::abs(along - along_centre_) <= along_reach_;
+    for (std::size_t c = 0; c < 3; ++c)
+      inside = inside && std::abs(rest[static_cast<Eigen::Index>(c)] - across_centre_[c]) <= across_reach_[c];
+    return inside;
+  }
+
+ private:
+  // A pixel's offset from the median: its part along the shading line, and the rest.
+  std::pair<double, Eigen::Vector3d> split(const Eigen::Vector3d& pixel) const {
+    const Eigen::Vector3d offset = pixel - median_;
+    const double along = offset.dot(line_);
+    return {along, offset - along * line_};
+  }
+
+  Eigen::Vector3d median_, line_;
+  double along_centre_ = 0, along_reach_ = 0;
+  std::array<double, 3> across_centre_{}, across_reach_{};
+};
+}  // namespace
+
 RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sds, double shading_share,
                            double face_chroma_share) {
   assert(!samples.empty());
   RobustSpread spread;
-  const std::size_t n = samples.size();
   set_ycc_spread(samples, spread);
-
-  const Eigen::Vector3d median(spread.median[0], spread.median[1], spread.median[2]);
-  const Eigen::Vector3d from_black = median - Eigen::Vector3d(0, 128, 128);
-  const Eigen::Vector3d line = from_black.norm() >= 1 ? Eigen::Vector3d(from_black.normalized()) : Eigen::Vector3d::UnitX();
-  std::vector<double> along(n);
-  std::array<std::vector<double>, 3> across;
-  for (auto& channel : across) channel.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d offset = Eigen::Vector3d(samples[i][0], samples[i][1], samples[i][2]) - median;
-    along[i] = offset.dot(line);
-    const Eigen::Vector3d rest = offset - along[i] * line;
-    for (std::size_t c = 0; c < 3; ++c) across[c][i] = rest[static_cast<Eigen::Index>(c)];
-  }
-  // Robust centres and sds of both parts (copies: median_and_sd reorders).
-  std::vector<double> scratch = along;
-  const auto [along_centre, along_sd] = median_and_sd(scratch);
-  std::array<std::pair<double, double>, 3> across_spread;
-  for (std::size_t c = 0; c < 3; ++c) {
-    scratch = across[c];
-    across_spread[c] = median_and_sd(scratch);
-  }
-
-  const double along_reach = std::max(2 * outlier_sds * along_sd, shading_share * from_black.norm());
-  const double across_reach = face_chroma_share * from_black.tail<2>().norm();
-  spread.inliers.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    bool inlier = std::abs(along[i] - along_centre) <= along_reach;
-    for (std::size_t c = 0; c < 3; ++c)
-      inlier = inlier && std::abs(across[c][i] - across_spread[c].first) <=
-                             std::max(outlier_sds * across_spread[c].second, across_reach);
-    if (inlier) spread.inliers.push_back(samples[i]);
-  }
-  spread.outlier_share = 1.0 - static_cast<double>(spread.inliers.size()) / static_cast<double>(n);
+  const SurfaceReach reach(samples, spread.median, outlier_sds, shading_share, face_chroma_share);
+  spread.inliers.reserve(samples.size());
+  for (const cv::Vec3b& sample : samples)
+    if (reach.reaches({static_cast<double>(sample[0]), sample[1], sample[2]})) spread.inliers.push_back(sample);
+  spread.outlier_share = 1.0 - static_cast<double>(spread.inliers.size()) / static_cast<double>(samples.size());
   return spread;
+}
+
+std::vector<std::size_t> agreeing_views(std::span<const std::vector<cv::Vec3b>> views, double outlier_sds,
+                                        double shading_share, double face_chroma_share) {
+  std::vector<cv::Vec3b> pooled;
+  for (const std::vector<cv::Vec3b>& view : views) pooled.insert(pooled.end(), view.begin(), view.end());
+  std::vector<std::size_t> kept;
+  if (pooled.empty()) return kept;
+  RobustSpread spread;
+  set_ycc_spread(pooled, spread);
+  const SurfaceReach reach(pooled, spread.median, outlier_sds, shading_share, face_chroma_share);
+  for (std::size_t v = 0; v < views.size(); ++v) {
+    if (views[v].empty()) continue;
+    RobustSpread own;
+    set_ycc_spread(views[v], own);
+    if (reach.reaches({own.median[0], own.median[1], own.median[2]})) kept.push_back(v);
+  }
+  return kept;
 }
 
 std::optional<RobustSpread> censored_spread(std::span<const cv::Vec3b> samples, double outlier_sds,

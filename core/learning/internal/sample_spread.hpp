@@ -2,6 +2,7 @@
 // Whether a set of pixels can come from one surface: a robust (median, MAD) spread per channel, and the
 // samples left once the outliers far from the median are dropped.
 
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <vector>
@@ -28,6 +29,13 @@ struct RobustSpread {
 // different mixes of two lights turn a little in hue.
 RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sds, double shading_share,
                            double face_chroma_share = 0);
+
+// One color pooled from several views (frames), each set of which passed the one-surface test alone. A view whose
+// region registered onto another surface passes it too (a line's region slid onto the goal behind the line, all
+// yellow) and is the pool's outlier: its median lies beyond the reach robust_spread gives a sample of the pooled
+// set. Returns the indices of the non-empty views whose median is within it.
+std::vector<std::size_t> agreeing_views(std::span<const std::vector<cv::Vec3b>> views, double outlier_sds,
+                                        double shading_share, double face_chroma_share);
 
 // A surface at the camera's black level in a channel (heldout-13's carpet at 180 lux, its red and blue): that
 // channel's noise piles up at the clip and spreads far above it through the sRGB curve's toe (Cb 111-114 for 70% of
