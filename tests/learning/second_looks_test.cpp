@@ -126,5 +126,26 @@ TEST(WhiteScan, AScanThatSawOnlyThePolesTurnsForTheLines) {
   EXPECT_GE(run.recall, 0.9);
 }
 
+// challenge-5's start 1 sees too little line and turns; one view of the turned scan registered its line region onto
+// the yellow goal behind the goal line: 102 yellow samples, one surface alone. Pooled into white's histogram they
+// made white claim every yellow pixel (white precision 0.30), and the planned look at the yellow goal was rejected
+// as "misplaced", 607 of its 697 pixels white (Table I's seed and global plan). Tested as one surface seen from
+// several views, the pool drops that view.
+TEST(WhiteScan, AViewOfTheGoalBehindTheLineIsDroppedFromWhitesPool) {
+  const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/challenge-5.json");
+  const std::vector<LearningStep> plan = {{{2400, 900, world::deg_to_rad(-120)}, FieldColor::Blue},
+                                          {{1800, 1500, world::deg_to_rad(150)}, FieldColor::Pink},
+                                          {{-600, 900, world::deg_to_rad(0)}, FieldColor::Yellow}};
+  const PlanRun run = run_plan(scene, 1, 4012, plan, SessionOptions{}, FieldColor::Yellow);
+  const StepOutcome& white = run.session.steps.at(1);
+  const StepOutcome& yellow = run.session.steps.back();
+  std::cout << "white: " << white.message << "\nyellow: " << yellow.message << "; recall " << run.recall << "\n";
+  ASSERT_EQ(white.color, FieldColor::White);
+  EXPECT_NE(white.message.find("unlike the others dropped"), std::string::npos);
+  ASSERT_EQ(yellow.color, FieldColor::Yellow);
+  EXPECT_TRUE(yellow.learned);
+  EXPECT_GE(run.recall, 0.9);
+}
+
 }  // namespace
 }  // namespace autocolor::learning
