@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/color/color_map.hpp"
+#include "core/color/lens_calibration.hpp"
 #include "core/illumination/illumination_model.hpp"
 
 namespace autocolor::db {
@@ -73,6 +74,14 @@ struct PlannerModelBlob {
   std::string scenario_key;  // which field / scenario the model was learned for
   int format_version = 0;
   std::vector<std::uint8_t> data;
+  std::int64_t saved_wall_time_ms = 0;
+};
+
+// The camera's lens falloff as the daemon keeps it, per source kind ("simulated", "camera"): a recording has
+// no lens of its own to calibrate.
+struct StoredLensCalibration {
+  std::string source_kind;
+  color::LensCalibration calibration;
   std::int64_t saved_wall_time_ms = 0;
 };
 

@@ -48,6 +48,10 @@ class Store {
   void put_planner_model(const PlannerModelBlob& model);
   std::optional<PlannerModelBlob> planner_model(PlannerModelKind kind, const std::string& scenario_key) const;
 
+  // The lens calibration, one per source kind; put replaces.
+  void put_lens_calibration(const StoredLensCalibration& calibration);
+  std::optional<StoredLensCalibration> lens_calibration(const std::string& source_kind) const;
+
   // Runs.
   RunId begin_run(const NewRun& run);
   void finish_run(RunId id, std::int64_t ended_wall_time_ms, const nlohmann::json& result);  // StoreError if unknown

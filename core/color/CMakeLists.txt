@@ -13,5 +13,6 @@ autocolor_library(color
     display_palette.cpp
     camera_response.cpp
     vignetting.cpp
+    lens_calibration.cpp
   PUBLIC autocolor::opencv Eigen3::Eigen
   PRIVATE PkgConfig::ZSTD Threads::Threads)

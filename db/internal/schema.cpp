@@ -11,7 +11,7 @@ namespace autocolor::db::internal {
 namespace {
 
 // Never edit a migration once released: add a new one. docs/store.md describes every table.
-constexpr std::array<std::string_view, 4> kMigrations = {
+constexpr std::array<std::string_view, 5> kMigrations = {
     // 1: illuminations with their (r,g) histograms, color models and color map.
     R"sql(
 PRAGMA application_id = 1094929490;
@@ -82,6 +82,19 @@ CREATE TABLE event (
   payload TEXT NOT NULL CHECK (json_valid(payload))
 ) STRICT;
 CREATE INDEX event_by_wall_time ON event (wall_time_ms);
+)sql",
+    // 5: the camera's lens falloff per source kind, kept across starts (the maps are learned through it).
+    R"sql(
+CREATE TABLE lens_calibration (
+  source_kind TEXT PRIMARY KEY CHECK (length(source_kind) BETWEEN 1 AND 100),
+  corner_gain_r REAL NOT NULL CHECK (corner_gain_r > 0 AND corner_gain_r <= 2),
+  corner_gain_g REAL NOT NULL CHECK (corner_gain_g > 0 AND corner_gain_g <= 2),
+  corner_gain_b REAL NOT NULL CHECK (corner_gain_b > 0 AND corner_gain_b <= 2),
+  measured_r INTEGER NOT NULL CHECK (measured_r IN (0, 1)),
+  measured_g INTEGER NOT NULL CHECK (measured_g IN (0, 1)),
+  measured_b INTEGER NOT NULL CHECK (measured_b IN (0, 1)),
+  saved_wall_time_ms INTEGER NOT NULL
+) STRICT;
 )sql",
 };
 static_assert(kApplicationId == 1094929490, "migration 1 writes the application id literally");

@@ -177,6 +177,7 @@ void run_serve(const ServeArguments& arguments) {
   parts.simulation = source.simulation;
   parts.robot = std::move(source.robot);
   parts.persistence = &persistence;
+  parts.lens_persistence = &persistence;
   parts.field = scenario.field;
   parts.start_pose = source.start_pose;
   parts.on_event = [&event_writer](const daemon::Event& event) { event_writer.enqueue(event); };

@@ -121,7 +121,8 @@ Daemon::Daemon(const DaemonOptions& options, DaemonParts parts) {
   loop_options.calibrate_camera = loop_options.calibrate_camera && !options.baseline;
   d.loop = std::make_unique<RobotLoop>(
       *d.parts.robot, d.parts.simulation, LoopWorld{*d.parts.field, d.parts.start_pose}, loop_options,
-      LoopChannels{d.commands, d.snapshots, d.events, d.metrics, d.catalog, d.writer, d.jobs}, d.planner);
+      LoopChannels{d.commands, d.snapshots, d.events, d.metrics, d.catalog, d.writer, d.jobs, d.parts.lens_persistence},
+      d.planner);
   d.choose_start();
 
   LiveStreamOptions stream_options;

@@ -40,6 +40,7 @@ struct DaemonParts {
   std::unique_ptr<agent::Robot> robot;
   SimulationAccess* simulation = nullptr;            // the same object as robot when simulated, else null
   IlluminationPersistence* persistence = nullptr;     // the store; null keeps illuminations in memory
+  LensCalibrationPersistence* lens_persistence = nullptr;  // the store; null calibrates the lens at every start
   std::optional<world::FieldStructure> field;          // the field the robot is on (simulation: the scenario's); required
   std::optional<world::Pose2D> start_pose;             // where the particle filter starts; none: anywhere on the field
   std::function<void(const Event&)> on_event;          // sees every event (the store's writer); may be empty

@@ -5,10 +5,12 @@
 #include <deque>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "core/agent/corrected_robot.hpp"
 #include "core/agent/light_doubt_guard.hpp"
 #include "core/agent/localizing_robot.hpp"
+#include "core/color/lens_calibration.hpp"
 #include "core/learning/camera_calibration.hpp"
 #include "core/vision/pipeline.hpp"
 #include "server/daemon/learn_job.hpp"
@@ -136,17 +138,59 @@ class RobotLoop::Run final : public LearningObserver {
     finish();
   }
 
+  // The lens correction: the stored calibration, updated by a measurement at the start pose unless it is
+  // complete (or the robot cannot measure), and stored again when that changed it.
   void calibrate_camera() {
-    if (!loop_.options_.calibrate_camera || !loop_.world_.start_pose || !description_.can_move) return;
+    if (!loop_.options_.calibrate_camera) return;
     const learning::CameraCalibrationOptions options;
-    const learning::CameraCalibration calibration =
-        learning::calibrate_camera(camera_, loop_.world_.field, *loop_.world_.start_pose, options);
-    if (calibration.estimate.ok) {
-      log(EventLevel::Info, "camera", "vignetting calibrated at the start pose: " + calibration.estimate.message);
-    } else {
-      log(EventLevel::Warning, "camera", "vignetting not calibrated, frames stay raw: " + calibration.estimate.message);
+    const std::optional<color::LensCalibration> stored = load_lens();
+    std::optional<color::LensCalibration> measured;
+    if (loop_.world_.start_pose && description_.can_move && !(stored && stored->complete())) {
+      const learning::CameraCalibration calibration =
+          learning::calibrate_camera(camera_, loop_.world_.field, *loop_.world_.start_pose, options);
+      if (calibration.estimate.ok) {
+        measured = color::lens_calibration_of(calibration.estimate);
+        log(EventLevel::Info, "camera", "vignetting calibrated at the start pose: " + calibration.estimate.message);
+      } else {
+        log(EventLevel::Warning, "camera", "vignetting not calibrated at the start pose: " + calibration.estimate.message);
+      }
+      localizer_.start_at(*loop_.world_.start_pose, rng_);  // the calibration's frames did not go through it
     }
-    localizer_.start_at(*loop_.world_.start_pose, rng_);  // the calibration's frames did not go through it
+    const std::optional<color::LensCalibration> lens = color::update_lens_calibration(stored, measured);
+    if (!lens) {
+      log(EventLevel::Warning, "camera", "no lens calibration: frames stay raw");
+      return;
+    }
+    camera_.set_correction(color::VignettingCorrection(lens->vignetting, color::CameraResponseModel(options.response),
+                                                       {description_.intrinsics.width, description_.intrinsics.height}));
+    const std::string text = "lens correction in use: " + color::describe(*lens);
+    if (!stored) {
+      log(EventLevel::Info, "camera", text);
+    } else if (*lens == *stored) {
+      log(EventLevel::Info, "camera", text + " (stored)");
+    } else {
+      log(EventLevel::Info, "camera", text + " (stored, a channel measured now)");
+    }
+    if (lens != stored) save_lens(*lens);
+  }
+
+  std::optional<color::LensCalibration> load_lens() {
+    if (!channels_.lens) return std::nullopt;
+    try {
+      return channels_.lens->load_lens(description_.kind);
+    } catch (const std::runtime_error& error) {
+      log(EventLevel::Warning, "camera", std::string("the stored lens calibration could not be read: ") + error.what());
+      return std::nullopt;
+    }
+  }
+
+  void save_lens(const color::LensCalibration& lens) {
+    if (!channels_.lens) return;
+    try {
+      channels_.lens->save_lens(description_.kind, lens);
+    } catch (const std::runtime_error& error) {
+      log(EventLevel::Warning, "camera", std::string("the lens calibration could not be stored: ") + error.what());
+    }
   }
 
   // LearningObserver: the session's frames.

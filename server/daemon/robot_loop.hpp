@@ -20,6 +20,7 @@
 #include "server/daemon/illumination_catalog.hpp"
 #include "server/daemon/illumination_writer.hpp"
 #include "server/daemon/jobs.hpp"
+#include "server/daemon/lens_persistence.hpp"
 #include "server/daemon/learning_planner.hpp"
 #include "server/daemon/metrics.hpp"
 #include "server/daemon/snapshot.hpp"
@@ -47,8 +48,9 @@ struct LoopOptions {
   // over and over when the learned statistics do not cover what the robot sees next.
   double min_adapter_session_interval_s = 120;
   // Before anything else, a robot that can move and knows its start pose measures its lens's vignetting on the
-  // near carpet (learning::calibrate_camera); every frame after is corrected, so maps are learned and used on
-  // frames whose corners look like their centres.
+  // near carpet and the lines (learning::calibrate_camera); every frame after is corrected, so maps are learned
+  // and used on frames whose corners look like their centres. With a store the calibration is kept: a channel
+  // once measured keeps its gain (color::update_lens_calibration), and a complete one is not measured again.
   bool calibrate_camera = true;
 
   std::string validation_error() const;  // empty when valid
@@ -70,6 +72,7 @@ struct LoopChannels {
   IlluminationCatalog& catalog;
   IlluminationWriter& writer;
   JobRunner& jobs;  // a learning the adapter starts shows as a job
+  LensCalibrationPersistence* lens = nullptr;  // the store's; null: calibrated anew at every start
 };
 
 class RobotLoop {

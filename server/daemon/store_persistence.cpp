@@ -135,4 +135,14 @@ void StoreEventWriter::run() {
   }
 }
 
+std::optional<color::LensCalibration> StorePersistence::load_lens(const std::string& source_kind) {
+  const std::optional<db::StoredLensCalibration> stored = store_.lens_calibration(source_kind);
+  if (!stored) return std::nullopt;
+  return stored->calibration;
+}
+
+void StorePersistence::save_lens(const std::string& source_kind, const color::LensCalibration& calibration) {
+  store_.put_lens_calibration({source_kind, calibration, unix_now_ms()});
+}
+
 }  // namespace autocolor::daemon

@@ -1,6 +1,6 @@
 #pragma once
-// The daemon's link to the SQLite store (db/): illuminations written through the catalog, events written
-// by a thread of their own so that the loop never waits for the disk.
+// The daemon's link to the SQLite store (db/): illuminations written through the catalog, the lens calibration
+// by the loop at its start, events written by a thread of their own so that the loop never waits for the disk.
 
 #include <condition_variable>
 #include <deque>
@@ -10,10 +10,11 @@
 #include "db/store.hpp"
 #include "server/daemon/event_log.hpp"
 #include "server/daemon/illumination_catalog.hpp"
+#include "server/daemon/lens_persistence.hpp"
 
 namespace autocolor::daemon {
 
-class StorePersistence final : public IlluminationPersistence {
+class StorePersistence final : public IlluminationPersistence, public LensCalibrationPersistence {
  public:
   explicit StorePersistence(db::Store& store) : store_(store) {}
 
@@ -22,6 +23,8 @@ class StorePersistence final : public IlluminationPersistence {
   bool remove(IlluminationId id) override;
   std::string export_document(std::optional<IlluminationId> id) override;
   std::vector<IlluminationEntry> import_document(const std::string& document) override;
+  std::optional<color::LensCalibration> load_lens(const std::string& source_kind) override;
+  void save_lens(const std::string& source_kind, const color::LensCalibration& calibration) override;
 
  private:
   IlluminationEntry load(IlluminationId id) const;

@@ -10,4 +10,5 @@ autocolor_test(color_test
     training_test.cpp
     display_palette_test.cpp
     vignetting_test.cpp
+    lens_calibration_test.cpp
   DEPS autocolor::color)

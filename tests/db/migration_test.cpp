@@ -17,11 +17,12 @@ void write_rows_of_version(SQLite::Database& db, int version) {
     db.exec("INSERT INTO planner_model VALUES ('mem', 'default', 1, x'0102', 77)");
   if (version >= 3)
     db.exec("INSERT INTO run (command, scenario, seed, started_wall_time_ms) VALUES ('serve', 'default', -1, 5)");
+  if (version >= 4) db.exec("INSERT INTO event (robot_time_s, wall_time_ms, kind, message, payload) VALUES (1, 2, 'loop', 'old', '{}')");
 }
 
 TEST(MigrationTest, EveryEarlierVersionMigratesToTheNewestKeepingItsData) {
   const int latest = internal::latest_schema_version();
-  ASSERT_GE(latest, 4);
+  ASSERT_GE(latest, 5);
   for (int version = 0; version < latest; ++version) {
     SCOPED_TRACE("from version " + std::to_string(version));
     testing::TempFolder folder;
@@ -54,7 +55,9 @@ TEST(MigrationTest, EveryEarlierVersionMigratesToTheNewestKeepingItsData) {
     if (version >= 3) {
       EXPECT_EQ(store.runs()[0].started.seed, 0xFFFFFFFFFFFFFFFFull);
     }
+    EXPECT_EQ(store.events_since(0).size(), version >= 4 ? 1u : 0u);
     EXPECT_GT(store.append_event({{0, 0}, "store.migrated", "ok", {}}), 0);
+    EXPECT_EQ(store.lens_calibration("simulated"), std::nullopt);
   }
 }
 

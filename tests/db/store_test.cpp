@@ -31,7 +31,7 @@ TEST_F(StoreTest, UsesWalModeAndStrictTables) {
     ++table_count;
     EXPECT_EQ(tables.getColumn(1).getInt(), 1) << tables.getColumn(0).getString() << " is not STRICT";
   }
-  EXPECT_EQ(table_count, 7);
+  EXPECT_EQ(table_count, 8);
 }
 
 TEST_F(StoreTest, EnforcesForeignKeys) {
@@ -176,6 +176,37 @@ TEST_F(StoreTest, PlannerModelsArePutAndReplacedPerScenario) {
   ASSERT_TRUE(fm.has_value());
   EXPECT_TRUE(fm->data.empty());
   EXPECT_EQ(store.planner_model(PlannerModelKind::Feasibility, "other"), std::nullopt);
+}
+
+TEST_F(StoreTest, LensCalibrationsArePutAndReplacedPerSourceKind) {
+  EXPECT_EQ(store.lens_calibration("simulated"), std::nullopt);
+  color::LensCalibration first;
+  first.vignetting.corner_gain = Eigen::Array3d(0.43, 0.43, 0.72);
+  first.measured = {false, true, true};
+  store.put_lens_calibration({"simulated", first, 100});
+  color::LensCalibration complete = first;
+  complete.vignetting.corner_gain[0] = 0.3;
+  complete.measured[0] = true;
+  store.put_lens_calibration({"simulated", complete, 200});
+  store.put_lens_calibration({"camera", first, 300});
+  const auto stored = store.lens_calibration("simulated");
+  ASSERT_TRUE(stored.has_value());
+  EXPECT_EQ(stored->calibration, complete);
+  EXPECT_EQ(stored->saved_wall_time_ms, 200);
+  EXPECT_EQ(store.lens_calibration("camera")->calibration, first);
+  EXPECT_EQ(store.lens_calibration("recorded"), std::nullopt);
+
+  // Not a lens's falloff: refused, naming the file, and the stored one stays.
+  color::LensCalibration dark = complete;
+  dark.vignetting.corner_gain[2] = 0;
+  try {
+    store.put_lens_calibration({"simulated", dark, 400});
+    ADD_FAILURE() << "a zero gain was stored";
+  } catch (const StoreError& error) {
+    EXPECT_NE(std::string(error.what()).find(store.file().string()), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("corner_gain_b"), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(store.lens_calibration("simulated")->calibration, complete);
 }
 
 }  // namespace

@@ -110,6 +110,10 @@ test("an empty store: the robot learns its colors by itself, stores them, and ke
     assert.equal(illuminations.filter((i) => i.learned_how === "autonomous").length, 2);
     assert.deepEqual((await get(daemon, "/api/v1/jobs")).jobs, [], "colors known: no learning at the start");
     await eventually(async () => (await get(daemon, "/api/v1/status")).current_illumination !== null, { what: "a stored map in use" });
+    // The stored maps were learned through the first start's lens correction: the restart corrects frames with it.
+    const { events } = await get(daemon, "/api/v1/events?since=0");
+    assert.ok(events.some((e) => e.source === "camera" && /lens correction in use: corner gain r [0-9.]+ \((measured|green's)\), g 0\.4[0-4]\d \(measured\), b [0-9.]+ \((measured|green's)\) \(stored/.test(e.message)),
+              "the stored lens calibration is in use after the restart");
   } finally {
     await daemon.stop();
   }
