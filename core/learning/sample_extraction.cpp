@@ -400,13 +400,13 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
     return result;
   }
 
-  // A goal is a box: the faces it shows are lit differently. Carpet and lines are flat, and a cylinder's shading
-  // is one continuous spread, which the robust sds already measure.
-  const bool box_faces = surface.kind == SurfaceKind::ObjectPart &&
-                         context.field.objects.at(static_cast<std::size_t>(surface.object)).kind == world::ObjectKind::Goal;
+  // An object stands up into the light: a goal's faces, and a beacon's sides towards and away from a low sun, are
+  // lit by different mixes of the lights (heldout-9's pink band 1.2 m away, the sun on one side and the fill on
+  // the other: 38% of it outliers by the MAD). Carpet and lines are flat, one light over them.
   internal::RobustSpread spread =
-      box_faces ? internal::robust_spread(samples, options.outlier_sds, options.max_shading_share, options.face_chroma_share)
-                : internal::robust_spread(samples, options.outlier_sds, 0.0);
+      surface.kind == SurfaceKind::ObjectPart
+          ? internal::robust_spread(samples, options.outlier_sds, options.max_shading_share, options.face_chroma_share)
+          : internal::robust_spread(samples, options.outlier_sds, 0.0);
   if (spread.outlier_share > options.max_outlier_share && spread.median[0] <= options.max_censored_luma)
     if (std::optional<internal::RobustSpread> censored = internal::censored_spread(
             samples, options.outlier_sds, color::CameraResponseModel(options.response), options.min_censored_share)) {

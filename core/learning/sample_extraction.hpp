@@ -65,15 +65,15 @@ struct ExtractionOptions {
   double max_occluded_share = 0.35;  // of an object part's own silhouette hidden by others: Occluded
   double max_chroma_sd = 24;       // robust (MAD) standard deviation of Cb or Cr, levels: TooSpread above
   double outlier_sds = 4;          // samples this many robust sds from the median are dropped as outliers
-  // ...but along the shading line (from black through the median) a sample of a goal is the same surface up to
+  // ...but along the shading line (from black through the median) a sample of an object is the same surface up to
   // this share of the median's distance from black, and off it up to face_chroma_share of the median's chroma
   // (its distance from grey in Cb, Cr): a box's faces are lit differently (a far goal's pixels were 26-34%
   // "outliers" per channel), and under a low sun with little fill light a face turned away is lit by the fill
   // alone, another mix of lights (heldout-9's blue goal: its side face 58% of the way to black from its lit
   // inside and 9.3 levels off the line in Cb, 8% of its chroma, where each face's own sd is a level or two:
   // 37-42% of the goal's pixels were outliers). A look-alike of another hue stays out (heldout-5's cardboard
-  // box, a darker yellow 15 degrees off, a quarter of the chroma). Not for carpet, lines and cylinders (one
-  // continuous shading, which the robust sds already measure).
+  // box, a darker yellow 15 degrees off, a quarter of the chroma). A beacon's band too (sixteenth session): under
+  // heldout-9's low sun its lit and shaded sides were 38% outliers. Not for carpet and lines (flat, one light).
   double max_shading_share = 0.65;
   double face_chroma_share = 0.1;
   double max_outlier_share = 0.25;  // more outliers than this share: TooSpread

@@ -1,5 +1,5 @@
-// Second looks in a learning session against the simulated ERS-7: a color seen later in another light joins its
-// model (appearance_review.hpp), and a band hidden where the walk ended is looked at from nearby.
+// Learning sessions against the simulated ERS-7 in hard scenes: a color seen later in another light joins its model
+// (appearance_review.hpp), a band hidden where the walk ended is looked at from nearby, white's scan, a sunlit band.
 
 #include <iostream>
 #include <random>
@@ -144,6 +144,23 @@ TEST(WhiteScan, AViewOfTheGoalBehindTheLineIsDroppedFromWhitesPool) {
   EXPECT_NE(white.message.find("unlike the others dropped"), std::string::npos);
   ASSERT_EQ(yellow.color, FieldColor::Yellow);
   EXPECT_TRUE(yellow.learned);
+  EXPECT_GE(run.recall, 0.9);
+}
+
+// heldout-9's low sun from +x: start 3's global plan looks at the pink band of the blue-pink beacon from 1.2 m,
+// with the sun on one side of the band and the fill on the other. By the MAD 38% of the band was outliers and pink
+// was never learned (Table I's seed and plan); its two sides are one pigment lit by two mixes of the lights, as a
+// goal's faces are.
+TEST(SunlitBeacon, ABandLitOnOneSideAndShadedOnTheOtherIsOneSurface) {
+  const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-9.json");
+  const std::vector<LearningStep> plan = {{{1200, 300, world::deg_to_rad(180)}, FieldColor::Blue},
+                                          {{2400, -900, world::deg_to_rad(60)}, FieldColor::Yellow},
+                                          {{2400, 300, world::deg_to_rad(120)}, FieldColor::Pink}};
+  const PlanRun run = run_plan(scene, 3, 14, plan, SessionOptions{}, FieldColor::Pink);
+  const StepOutcome& pink = run.session.steps.back();
+  std::cout << "pink: " << pink.message << "; recall " << run.recall << "\n";
+  ASSERT_EQ(pink.color, FieldColor::Pink);
+  EXPECT_TRUE(pink.learned);
   EXPECT_GE(run.recall, 0.9);
 }
 
