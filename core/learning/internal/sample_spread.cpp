@@ -55,9 +55,7 @@ double standard_normal_quantile(double p) {
   }
   return z;
 }
-}  // namespace
 
-namespace {
 // robust_spread's reach around a set's median (see the header), built once from the set.
 class SurfaceReach {
  public:
