@@ -142,9 +142,10 @@ class Session {
   }
 
   // The samples of the views that agree (agreeing_views): a view registered onto another surface is dropped.
+  // Views of one surface may differ in chroma by as much as one view's set may spread (max_chroma_sd).
   internal::AgreedSamples agreeing(const internal::ViewPool& pool) const {
     return pool.agreeing(options_.extraction.outlier_sds, options_.extraction.max_shading_share,
-                         options_.extraction.face_chroma_share);
+                         options_.extraction.face_chroma_share, options_.extraction.max_chroma_sd);
   }
 
   void finish(StepOutcome& outcome, const internal::ViewPool& pool) {

@@ -60,7 +60,7 @@ double standard_normal_quantile(double p) {
 class SurfaceReach {
  public:
   SurfaceReach(std::span<const cv::Vec3b> samples, const cv::Vec3d& median, double outlier_sds, double shading_share,
-               double face_chroma_share)
+               double face_chroma_share, double min_across_reach = 0)
       : median_(median[0], median[1], median[2]) {
     const Eigen::Vector3d from_black = median_ - Eigen::Vector3d(0, 128, 128);
     line_ = from_black.norm() >= 1 ? Eigen::Vector3d(from_black.normalized()) : Eigen::Vector3d::UnitX();
@@ -76,7 +76,7 @@ class SurfaceReach {
     double along_sd = 0;
     std::tie(along_centre_, along_sd) = median_and_sd(along);
     along_reach_ = std::max(2 * outlier_sds * along_sd, shading_share * from_black.norm());
-    const double chroma_reach = face_chroma_share * from_black.tail<2>().norm();
+    const double chroma_reach = std::max(face_chroma_share * from_black.tail<2>().norm(), min_across_reach);
     for (std::size_t c = 0; c < 3; ++c) {
       const auto [centre, sd] = median_and_sd(across[c]);
       across_centre_[c] = centre;
@@ -120,14 +120,14 @@ RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sd
 }
 
 std::vector<std::size_t> agreeing_views(std::span<const std::vector<cv::Vec3b>> views, double outlier_sds,
-                                        double shading_share, double face_chroma_share) {
+                                        double shading_share, double face_chroma_share, double view_chroma_reach) {
   std::vector<cv::Vec3b> pooled;
   for (const std::vector<cv::Vec3b>& view : views) pooled.insert(pooled.end(), view.begin(), view.end());
   std::vector<std::size_t> kept;
   if (pooled.empty()) return kept;
   RobustSpread spread;
   set_ycc_spread(pooled, spread);
-  const SurfaceReach reach(pooled, spread.median, outlier_sds, shading_share, face_chroma_share);
+  const SurfaceReach reach(pooled, spread.median, outlier_sds, shading_share, face_chroma_share, view_chroma_reach);
   for (std::size_t v = 0; v < views.size(); ++v) {
     if (views[v].empty()) continue;
     RobustSpread own;

@@ -25,9 +25,11 @@ class ViewPool {
   }
   std::size_t sample_count() const { return sample_count_; }
 
-  AgreedSamples agreeing(double outlier_sds, double shading_share, double face_chroma_share) const {
+  AgreedSamples agreeing(double outlier_sds, double shading_share, double face_chroma_share,
+                         double view_chroma_reach) const {
     AgreedSamples agreed;
-    const std::vector<std::size_t> kept = agreeing_views(views_, outlier_sds, shading_share, face_chroma_share);
+    const std::vector<std::size_t> kept =
+        agreeing_views(views_, outlier_sds, shading_share, face_chroma_share, view_chroma_reach);
     for (std::size_t v : kept) agreed.samples.insert(agreed.samples.end(), views_[v].begin(), views_[v].end());
     agreed.dropped_views = views_.size() - kept.size();
     return agreed;
