@@ -152,15 +152,14 @@ class RobotLoop::Run final : public LearningObserver {
         measured = color::lens_calibration_of(calibration.estimate);
         log(EventLevel::Info, "camera", "vignetting calibrated at the start pose: " + calibration.estimate.message);
       } else {
-        log(EventLevel::Warning, "camera", "vignetting not calibrated at the start pose: " + calibration.estimate.message);
+        log(EventLevel::Warning, "camera",
+            std::string("vignetting not calibrated at the start pose") + (stored ? "" : ", frames stay raw") + ": " +
+                calibration.estimate.message);
       }
       localizer_.start_at(*loop_.world_.start_pose, rng_);  // the calibration's frames did not go through it
     }
     const std::optional<color::LensCalibration> lens = color::update_lens_calibration(stored, measured);
-    if (!lens) {
-      log(EventLevel::Warning, "camera", "no lens calibration: frames stay raw");
-      return;
-    }
+    if (!lens) return;  // nothing stored, nothing measured: raw frames (a source that cannot move, or said why)
     camera_.set_correction(color::VignettingCorrection(lens->vignetting, color::CameraResponseModel(options.response),
                                                        {description_.intrinsics.width, description_.intrinsics.height}));
     const std::string text = "lens correction in use: " + color::describe(*lens);
