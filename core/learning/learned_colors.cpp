@@ -38,6 +38,7 @@ const color::ModelChoice& LearnedColors::learn(FieldColor color, std::span<const
     histogram = color::blur_histogram(histogram, view_prior);
   }
   choices_[color::label_of(color)] = std::move(choice);
+  fitted_[color::label_of(color)].assign(samples.begin(), samples.end());
 
   std::vector<color::LabelledModel> models;
   for (std::size_t label = 0; label < choices_.size(); ++label)

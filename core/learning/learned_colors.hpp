@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <opencv2/core/matx.hpp>
 
 #include "core/color/color_map.hpp"
 #include "core/color/color_model.hpp"
@@ -52,12 +53,15 @@ class LearnedColors {
   bool knows(FieldColor color) const { return choices_[color::label_of(color)].has_value(); }
   std::vector<FieldColor> known() const;
   const std::optional<color::ModelChoice>& choice(FieldColor color) const { return choices_[color::label_of(color)]; }
+  // The samples `color`'s model was fitted on (subsampled as it was); empty while it is not known.
+  std::span<const cv::Vec3b> fitted_samples(FieldColor color) const { return fitted_[color::label_of(color)]; }
   // The map of every color learned so far; nullptr before the first.
   const color::ColorMap* map() const { return map_ ? &*map_ : nullptr; }
 
  private:
   FitOptions options_;
   std::array<std::optional<color::ModelChoice>, color::kFieldColorCount> choices_;
+  std::array<std::vector<cv::Vec3b>, color::kFieldColorCount> fitted_;
   std::optional<color::ColorMap> map_;
 };
 

@@ -94,6 +94,13 @@ class Session {
     }
   }
 
+  KnownColors known_colors() const {
+    KnownColors known(result_.colors.map());
+    for (std::size_t label = 0; label < color::kFieldColorCount; ++label)
+      known.fitted_samples[label] = result_.colors.fitted_samples(static_cast<FieldColor>(label));
+    return known;
+  }
+
   // Points the head and waits until the joints report it there (or the wait runs out).
   void settle_head(const world::HeadAngles& head) {
     robot_.set_head(head);
@@ -117,13 +124,13 @@ class Session {
                             standing ? standing->uncertainty : tracker_.uncertainty(), options_.head_geometry};
     if (!outcome.scanned && result_.colors.knows(FieldColor::White) && pools_white()) {
       const ExtractionResult white = extract_color_samples(field_, intrinsics_, view, seen.image, FieldColor::White,
-                                                           result_.colors.map(), options_.extraction);
+                                                           known_colors(), options_.extraction);
       // Only from a well-registered view: a white region misplaced by pose error would teach white the carpet.
       if (white.ok() && std::max(white.margin_x_px, white.margin_y_px) <= options_.max_pooled_white_margin_px)
         white_pool_.add(white.samples);
     }
     ExtractionResult extraction =
-        extract_color_samples(field_, intrinsics_, view, seen.image, color, result_.colors.map(), options_.extraction);
+        extract_color_samples(field_, intrinsics_, view, seen.image, color, known_colors(), options_.extraction);
     ++outcome.frames_looked;
     outcome.message = extraction.message;
     if (!extraction.ok()) {
@@ -289,7 +296,7 @@ class Session {
     const BelievedView view{tracker_.pose(), seen.head, tracker_.uncertainty(), options_.head_geometry};
     // Every color is extracted with the map as it was when the frame came, before any refit below.
     const std::vector<std::vector<ExtractionResult>> views = extract_each_surface(
-        field_, intrinsics_, view, seen.image, reviewed, result_.colors.map(), options_.extraction);
+        field_, intrinsics_, view, seen.image, reviewed, known_colors(), options_.extraction);
     for (std::size_t i = 0; i < reviewed.size(); ++i) {
       const FieldColor color = reviewed[i];
       std::vector<std::vector<cv::Vec3b>>& appearances = appearances_[color::label_of(color)];

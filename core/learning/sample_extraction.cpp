@@ -64,6 +64,7 @@ struct Context {
   const color::YccImage& frame;
   const color::LabelImage& classified;  // the frame under the known colors' map; empty without one
   const internal::KnownColorLabels& known;
+  const std::array<std::span<const cv::Vec3b>, color::kFieldColorCount>& fitted_samples;  // per known color
   const FieldColor color;
   const ExtractionOptions& options;
 };
@@ -208,6 +209,37 @@ cv::Mat1b not_other_known_colors(const Context& context) {
   cv::Mat1b allowed;
   cv::LUT(context.classified, allowed_label, allowed);
   return allowed;
+}
+
+// The pixels of `region` the map gives another known color whose fitted samples do not reach them (their median
+// lies beyond the reach of a view of that surface: internal::within_view_reach), and the names of those colors.
+struct BeyondSamples {
+  cv::Mat1b mask;
+  int pixels = 0;
+  std::string colors;
+};
+
+BeyondSamples beyond_their_samples(const Context& context, const cv::Mat1b& region) {
+  const ExtractionOptions& options = context.options;
+  BeyondSamples beyond{cv::Mat1b::zeros(region.size()), 0, {}};
+  for (std::size_t c = 0; c < color::kFieldColorCount; ++c) {
+    const std::span<const cv::Vec3b> fitted = context.fitted_samples[c];
+    if (!context.known[c] || c == color::label_of(context.color) || fitted.empty()) continue;
+    cv::Mat1b of_color;
+    cv::compare(context.classified, *context.known[c], of_color, cv::CMP_EQ);
+    of_color &= region;
+    std::vector<cv::Vec3b> pixels;
+    for (int v = 0; v < of_color.rows; ++v)
+      for (int u = 0; u < of_color.cols; ++u)
+        if (of_color(v, u)) pixels.push_back(context.frame(v, u));
+    if (pixels.empty() || internal::within_view_reach(fitted, pixels, options.outlier_sds, options.max_shading_share,
+                                                      options.face_chroma_share, options.max_chroma_sd))
+      continue;
+    beyond.mask |= of_color;
+    beyond.pixels += static_cast<int>(pixels.size());
+    beyond.colors += (beyond.colors.empty() ? "" : ", ") + std::string(color::kFieldColorNames[c]);
+  }
+  return beyond;
 }
 
 // Registers an object part's predicted region by the part's own blob in the frame (internal/chroma_blob.hpp).
@@ -358,11 +390,21 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
     }
 
   // Pixels the current map already gives another known color are not samples of this one.
+  std::string beyond_note;
   if (!context.classified.empty()) {
     const int before = cv::countNonZero(region);
     const cv::Mat1b unmasked = region.clone();
     cv::bitwise_and(region, allowed, region);
-    // A region the map finds mostly in other known colors was put on them by a wrong pose or registration.
+    // A region the map finds mostly in other known colors was put on them by a wrong pose or registration, unless
+    // they are unlike those colors' samples.
+    if (before > 0 && cv::countNonZero(region) < options.min_unknown_share * before) {
+      const BeyondSamples beyond = beyond_their_samples(context, unmasked);
+      if (beyond.pixels > 0 && cv::countNonZero(region | beyond.mask) >= options.min_unknown_share * before) {
+        region |= beyond.mask;
+        beyond_note = "; " + std::to_string(beyond.pixels) + " pixels the map calls " + beyond.colors +
+                      " are unlike its samples, another surface";
+      }
+    }
     if (before > 0 && cv::countNonZero(region) < options.min_unknown_share * before) {
       result.rejection = Rejection::TooSpread;
       std::ostringstream message;
@@ -392,7 +434,7 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
   std::ostringstream message;
   message << name << registration_tag(result) << ": " << samples.size() << " of " << result.predicted_pixels
           << " predicted pixels " << (result.found_by_carpet ? "within a " : "after a ") << margin_x << "x" << margin_y
-          << (result.found_by_carpet ? " px reach" : " px margin");
+          << (result.found_by_carpet ? " px reach" : " px margin") << beyond_note;
   if (samples.size() < options.min_pixels) {
     result.rejection = Rejection::TooFewPixels;
     message << ", fewer than " << options.min_pixels;
@@ -434,7 +476,7 @@ std::vector<std::vector<ExtractionResult>> sample_each_surface(const world::Fiel
                                                                const world::CameraIntrinsics& intrinsics,
                                                                const BelievedView& view, const color::YccImage& frame,
                                                                std::span<const FieldColor> colors,
-                                                               const color::ColorMap* known,
+                                                               const KnownColors& known,
                                                                const ExtractionOptions& options) {
   assert(options.validation_error().empty());
   if (frame.rows != intrinsics.height || frame.cols != intrinsics.width)
@@ -443,11 +485,12 @@ std::vector<std::vector<ExtractionResult>> sample_each_surface(const world::Fiel
                                 "x" + std::to_string(intrinsics.height));
   const world::CameraPose camera = world::camera_pose(view.body, view.head, {}, view.geometry);
   const StructureView predicted = render_structure(field, intrinsics, camera);
-  const color::LabelImage classified = known ? known->apply(frame) : color::LabelImage();
-  const internal::KnownColorLabels known_labels = internal::known_color_labels(known);
+  const color::LabelImage classified = known.map ? known.map->apply(frame) : color::LabelImage();
+  const internal::KnownColorLabels known_labels = internal::known_color_labels(known.map);
   std::vector<std::vector<ExtractionResult>> results;
   for (FieldColor color : colors) {
-    const Context context{field, intrinsics, view, camera, predicted, frame, classified, known_labels, color, options};
+    const Context context{field,      intrinsics,   view, camera, predicted, frame, classified, known_labels,
+                          known.fitted_samples, color, options};
     std::vector<ExtractionResult>& of_color = results.emplace_back();
     for (const Surface& surface : surfaces_of_color(field, color)) of_color.push_back(sample_surface(context, surface));
   }
@@ -458,7 +501,7 @@ std::vector<std::vector<ExtractionResult>> sample_each_surface(const world::Fiel
 
 ExtractionResult extract_color_samples(const world::FieldStructure& field, const world::CameraIntrinsics& intrinsics,
                                        const BelievedView& view, const color::YccImage& frame, FieldColor color,
-                                       const color::ColorMap* known, const ExtractionOptions& options) {
+                                       const KnownColors& known, const ExtractionOptions& options) {
   std::optional<ExtractionResult> best_taken, best_rejected;
   std::vector<std::vector<ExtractionResult>> sampled =
       sample_each_surface(field, intrinsics, view, frame, {&color, 1}, known, options);
@@ -480,7 +523,7 @@ std::vector<std::vector<ExtractionResult>> extract_each_surface(const world::Fie
                                                                 const world::CameraIntrinsics& intrinsics,
                                                                 const BelievedView& view, const color::YccImage& frame,
                                                                 std::span<const FieldColor> colors,
-                                                                const color::ColorMap* known,
+                                                                const KnownColors& known,
                                                                 const ExtractionOptions& options) {
   std::vector<std::vector<ExtractionResult>> results =
       sample_each_surface(field, intrinsics, view, frame, colors, known, options);

@@ -4,6 +4,7 @@
 // colors around it), shrunk by a margin for the pose error left, cleared of pixels already classified as another
 // known color; or why there are none to take.
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <string>
@@ -11,9 +12,11 @@
 #include <vector>
 
 #include <opencv2/core/mat.hpp>
+#include <opencv2/core/matx.hpp>
 
 #include "core/color/camera_response.hpp"
 #include "core/color/color_map.hpp"
+#include "core/color/label.hpp"
 #include "core/learning/structure_view.hpp"
 #include "core/world/camera.hpp"
 #include "core/world/field.hpp"
@@ -94,6 +97,18 @@ struct ExtractionOptions {
   std::string validation_error() const;
 };
 
+// What is known of the colors learned so far: their map (nullptr for none; its labels are matched to field colors
+// by name, and only labels with a model count as known), and per field color the samples its model was fitted on,
+// where they are kept. A region the map puts mostly on other known colors is misplaced, unless those pixels are
+// unlike the samples of the colors the map gives them: then the map's generalisation reaches a surface its colors
+// were never seen on (heldout-13's dim yellow goal, 28 levels from the lines' white in Cb, all white in a map fitted
+// on 30 line pixels, yellow not yet known).
+struct KnownColors {
+  KnownColors(const color::ColorMap* map = nullptr) : map(map) {}  // NOLINT: a map alone, no samples kept
+  const color::ColorMap* map = nullptr;
+  std::array<std::span<const cv::Vec3b>, color::kFieldColorCount> fitted_samples{};
+};
+
 struct ExtractionResult {
   Rejection rejection = Rejection::NotInView;
   std::string message;                  // what was seen, for people: why rejected, or what was taken
@@ -114,12 +129,11 @@ struct ExtractionResult {
 };
 
 // Tries every surface of `color` in the structure (the carpet for green, the lines and the beacons' poles for
-// white, each object band of that color otherwise) and returns the one giving the most samples, or, when none gives any, the rejection
-// of the one with the largest silhouette in view. `known` is the map of the colors learned so far (nullptr for none); its labels
-// are matched to field colors by name, and only labels with a model count as known.
+// white, each object band of that color otherwise) and returns the one giving the most samples, or, when none gives
+// any, the rejection of the one with the largest silhouette in view.
 ExtractionResult extract_color_samples(const world::FieldStructure& field, const world::CameraIntrinsics& intrinsics,
                                        const BelievedView& view, const color::YccImage& frame, FieldColor color,
-                                       const color::ColorMap* known, const ExtractionOptions& options = {});
+                                       const KnownColors& known, const ExtractionOptions& options = {});
 
 // The same for every surface of each of `colors` whose silhouette is in view, each with its samples or its
 // rejection, one list per color: the structure is rendered and the frame classified once for all of them.
@@ -127,7 +141,7 @@ std::vector<std::vector<ExtractionResult>> extract_each_surface(const world::Fie
                                                                 const world::CameraIntrinsics& intrinsics,
                                                                 const BelievedView& view, const color::YccImage& frame,
                                                                 std::span<const FieldColor> colors,
-                                                                const color::ColorMap* known,
+                                                                const KnownColors& known,
                                                                 const ExtractionOptions& options = {});
 
 }  // namespace autocolor::learning

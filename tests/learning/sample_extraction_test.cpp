@@ -2,8 +2,11 @@
 
 #include <cmath>
 #include <random>
+#include <span>
+#include <string>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -226,6 +229,46 @@ TEST(ExtractSamples, PixelsOfAKnownColorAreNeverSamples) {
   const double blind_yellow = purity(blind.mask, shot.truth, FieldColor::Yellow);
   EXPECT_GT(blind_yellow, 0.05);
   EXPECT_LT(purity(helped.mask, shot.truth, FieldColor::Yellow), 0.01 * blind_yellow + 0.005);
+}
+
+// A map whose yellow reaches far beyond the samples it was fitted on (its Gaussian 40 levels wide in Cb, as a
+// histogram blurred for other views of 30 line pixels reached heldout-13's dim goal) calls the whole pink band
+// yellow. The band is not where yellow was seen: unlike yellow's samples, it is taken as pink. Had yellow been
+// fitted on the band itself, or were its samples not kept, the region would be misplaced as before.
+TEST(ExtractSamples, PixelsAKnownColorsMapReachesButItsSamplesDoNotAreSamples) {
+  const Shot shot(kNearBeacon, {}, 5);
+  const auto& nominal = test::kNominalYcc[color::label_of(FieldColor::Yellow)];
+  color::GaussianModel wide_yellow;
+  wide_yellow.mean = {double(nominal[0]), double(nominal[1]), double(nominal[2])};
+  wide_yellow.covariance = Eigen::Vector3d(30 * 30, 40 * 40, 30 * 30).asDiagonal();
+  wide_yellow.sample_count = 1000;
+  const color::ColorMap map = color::ColorMap::build({color::kFieldColorNames.begin(), color::kFieldColorNames.end()},
+                                                     {{color::label_of(FieldColor::Yellow), wide_yellow}}, {});
+  std::vector<cv::Vec3b> yellow_band, pink_band;
+  for (int v = 0; v < shot.truth.rows; ++v)
+    for (int u = 0; u < shot.truth.cols; ++u) {
+      if (shot.truth(v, u) == color::label_of(FieldColor::Yellow)) yellow_band.push_back(shot.frame(v, u));
+      if (shot.truth(v, u) == color::label_of(FieldColor::Pink)) pink_band.push_back(shot.frame(v, u));
+    }
+  ASSERT_GT(yellow_band.size(), 100u);
+  ASSERT_GT(pink_band.size(), 100u);
+  ExtractionOptions no_anchor;
+  no_anchor.min_anchor_pixels = 1'000'000;
+  const auto extract_pink = [&](std::span<const cv::Vec3b> yellow_fitted_on) {
+    KnownColors known(&map);
+    known.fitted_samples[color::label_of(FieldColor::Yellow)] = yellow_fitted_on;
+    return extract_color_samples(shot.field, kErs7, shot.believed(), shot.frame, FieldColor::Pink, known, no_anchor);
+  };
+
+  const ExtractionResult rescued = extract_pink(yellow_band);
+  ASSERT_TRUE(rescued.ok()) << rescued.message;
+  EXPECT_NE(rescued.message.find("the map calls yellow are unlike its samples"), std::string::npos) << rescued.message;
+  EXPECT_GT(purity(rescued.mask, shot.truth, FieldColor::Pink), 0.99);
+  for (const std::span<const cv::Vec3b> fitted_on : {std::span<const cv::Vec3b>(pink_band), std::span<const cv::Vec3b>()}) {
+    const ExtractionResult misplaced = extract_pink(fitted_on);
+    EXPECT_EQ(misplaced.rejection, Rejection::TooSpread) << misplaced.message;
+    EXPECT_NE(misplaced.message.find("the region is misplaced"), std::string::npos) << misplaced.message;
+  }
 }
 
 TEST(ExtractSamples, RejectsAFarAwayObjectAsTooFewPixels) {

@@ -1,13 +1,17 @@
 // Learning sessions against the simulated ERS-7 in hard scenes: a color seen later in another light joins its model
-// (appearance_review.hpp), a band hidden where the walk ended is looked at from nearby, white's scan, a sunlit band.
+// (appearance_review.hpp), a band hidden where the walk ended is looked at from nearby, white's scan, a sunlit band,
+// a dim goal the map's white reaches.
 
 #include <iostream>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/color/evaluation.hpp"
+#include "core/agent/corrected_robot.hpp"
+#include "core/learning/camera_calibration.hpp"
 #include "core/learning/known_color_tracker.hpp"
 #include "core/learning/learning_session.hpp"
 #include "robot/scenario/scenario.hpp"
@@ -22,12 +26,16 @@ struct PlanRun {
   double recall = 0;  // of the color over the ground-truth frames
 };
 
+// `lens_corrected`: the vignetting correction is measured at the start first and applied, as in Table I's runs.
 PlanRun run_plan(const scenario::Scenario& scene, int start, std::uint64_t seed, const std::vector<LearningStep>& plan,
-             const SessionOptions& options, FieldColor scored) {
+                 const SessionOptions& options, FieldColor scored, bool lens_corrected = false) {
   sim::SimulatedRobotOptions robot_options;
   robot_options.start_pose_index = start;
   robot_options.seed = seed;
-  sim::SimulatedRobot robot(scene, robot_options);
+  sim::SimulatedRobot simulated(scene, robot_options);
+  agent::VignettingCorrectedRobot corrected(simulated);
+  if (lens_corrected) calibrate_camera(corrected, scene.field, scene.start_poses.at(start));
+  agent::Robot& robot = lens_corrected ? static_cast<agent::Robot&>(corrected) : simulated;
   std::mt19937_64 rng(seed), filter_rng(seed + 7);
   KnownColorTracker tracker(robot, scene.field, filter_rng);
   PlanRun run{run_learning_session(robot, scene.field, scene.start_poses.at(start), plan, tracker, options, rng), 0};
@@ -161,6 +169,24 @@ TEST(SunlitBeacon, ABandLitOnOneSideAndShadedOnTheOtherIsOneSurface) {
   std::cout << "pink: " << pink.message << "; recall " << run.recall << "\n";
   ASSERT_EQ(pink.color, FieldColor::Pink);
   EXPECT_TRUE(pink.learned);
+  EXPECT_GE(run.recall, 0.9);
+}
+
+// heldout-13's dim hall (180 lux, 3000 K): start 1 learns white from 30 line pixels, and the map's white, blurred for
+// other views, reaches the dim yellow goal 28 levels away in Cb. The planned look at the goal found all 493 of its
+// pixels white and was rejected as "misplaced" (Table I's seed and global plan, the lens corrected as there). Those
+// pixels are unlike white's samples: the goal is taken as yellow.
+TEST(DimGoal, AGoalTheMapsWhiteReachesButWhitesSamplesDoNotIsLearned) {
+  const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-13.json");
+  const std::vector<LearningStep> plan = {{{600, 1500, world::deg_to_rad(-150)}, FieldColor::Blue},
+                                          {{0, 1500, world::deg_to_rad(180)}, FieldColor::Pink},
+                                          {{-600, 900, world::deg_to_rad(-30)}, FieldColor::Yellow}};
+  const PlanRun run = run_plan(scene, 1, 12, plan, SessionOptions{}, FieldColor::Yellow, true);
+  const StepOutcome& yellow = run.session.steps.back();
+  std::cout << "yellow: " << yellow.message << "; recall " << run.recall << "\n";
+  ASSERT_EQ(yellow.color, FieldColor::Yellow);
+  EXPECT_TRUE(yellow.learned);
+  EXPECT_NE(yellow.message.find("the map calls white are unlike its samples"), std::string::npos);
   EXPECT_GE(run.recall, 0.9);
 }
 

@@ -119,22 +119,39 @@ RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sd
   return spread;
 }
 
+namespace {
+// agreeing_views' reach around a surface's samples.
+SurfaceReach view_reach(std::span<const cv::Vec3b> surface, double outlier_sds, double shading_share,
+                        double face_chroma_share, double view_chroma_reach) {
+  RobustSpread spread;
+  set_ycc_spread(surface, spread);
+  return SurfaceReach(surface, spread.median, outlier_sds, shading_share, face_chroma_share, view_chroma_reach);
+}
+
+bool reaches_median_of(const SurfaceReach& reach, std::span<const cv::Vec3b> view) {
+  RobustSpread own;
+  set_ycc_spread(view, own);
+  return reach.reaches({own.median[0], own.median[1], own.median[2]});
+}
+}  // namespace
+
 std::vector<std::size_t> agreeing_views(std::span<const std::vector<cv::Vec3b>> views, double outlier_sds,
                                         double shading_share, double face_chroma_share, double view_chroma_reach) {
   std::vector<cv::Vec3b> pooled;
   for (const std::vector<cv::Vec3b>& view : views) pooled.insert(pooled.end(), view.begin(), view.end());
   std::vector<std::size_t> kept;
   if (pooled.empty()) return kept;
-  RobustSpread spread;
-  set_ycc_spread(pooled, spread);
-  const SurfaceReach reach(pooled, spread.median, outlier_sds, shading_share, face_chroma_share, view_chroma_reach);
-  for (std::size_t v = 0; v < views.size(); ++v) {
-    if (views[v].empty()) continue;
-    RobustSpread own;
-    set_ycc_spread(views[v], own);
-    if (reach.reaches({own.median[0], own.median[1], own.median[2]})) kept.push_back(v);
-  }
+  const SurfaceReach reach = view_reach(pooled, outlier_sds, shading_share, face_chroma_share, view_chroma_reach);
+  for (std::size_t v = 0; v < views.size(); ++v)
+    if (!views[v].empty() && reaches_median_of(reach, views[v])) kept.push_back(v);
   return kept;
+}
+
+bool within_view_reach(std::span<const cv::Vec3b> surface, std::span<const cv::Vec3b> view, double outlier_sds,
+                       double shading_share, double face_chroma_share, double view_chroma_reach) {
+  assert(!surface.empty() && !view.empty());
+  return reaches_median_of(view_reach(surface, outlier_sds, shading_share, face_chroma_share, view_chroma_reach),
+                           view);
 }
 
 std::optional<RobustSpread> censored_spread(std::span<const cv::Vec3b> samples, double outlier_sds,

@@ -40,6 +40,11 @@ RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sd
 std::vector<std::size_t> agreeing_views(std::span<const std::vector<cv::Vec3b>> views, double outlier_sds,
                                         double shading_share, double face_chroma_share, double view_chroma_reach);
 
+// Whether `view` (non-empty) could be another view of the surface `surface` (non-empty) was sampled from: its
+// median within the reach agreeing_views gives a view of a pool, around `surface`'s samples.
+bool within_view_reach(std::span<const cv::Vec3b> surface, std::span<const cv::Vec3b> view, double outlier_sds,
+                       double shading_share, double face_chroma_share, double view_chroma_reach);
+
 // A surface at the camera's black level in a channel (heldout-13's carpet at 180 lux, its red and blue): that
 // channel's noise piles up at the clip and spreads far above it through the sRGB curve's toe (Cb 111-114 for 70% of
 // the carpet's pixels, 115-135 for the rest), which a median and MAD take for outliers. Per RGB channel, in
