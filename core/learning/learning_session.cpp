@@ -112,23 +112,34 @@ class Session {
     }
   }
 
+  // Every frame away from the start scan (at planned poses, looking around, closing looks): the planned colors'
+  // review, and the lines and poles seen from there for white's pool.
+  void review_frame(const agent::CameraFrame& seen) {
+    review_learned_colors(seen);
+    pool_white(seen);
+  }
+
+  void pool_white(const agent::CameraFrame& seen) {
+    if (!result_.colors.knows(FieldColor::White) || !pools_white()) return;
+    const BelievedView view{tracker_.pose(), seen.head, tracker_.uncertainty(), options_.head_geometry};
+    const ExtractionResult white = extract_color_samples(field_, intrinsics_, view, seen.image, FieldColor::White,
+                                                         known_colors(), options_.extraction);
+    // Only from a well-registered view: a white region misplaced by pose error would teach white the carpet. Lines
+    // found by the carpet are the pixels near them that the known carpet and objects are not, whatever the reach.
+    if (white.ok() && (white.found_by_carpet ||
+                       std::max(white.margin_x_px, white.margin_y_px) <= options_.max_pooled_white_margin_px))
+      white_pool_.add(white.samples);
+  }
+
   // Samples `color` in one frame into `samples`, keeping the outcome's counts. `standing`: the robot has not
   // moved from the start, so the pose is the start's and as sure as it, whatever the tracker's spread.
-  // At a planned pose the same frame also gives white (the lines and poles seen from there) to the white pool.
   // Returns the frame's extraction of `color` (its samples are added to `samples` when it is accepted).
   ExtractionResult sample_frame(FieldColor color, StepOutcome& outcome, internal::ViewPool& samples,
                                 const std::optional<SessionStart>& standing = std::nullopt) {
     const agent::CameraFrame seen = frame();
-    if (!outcome.scanned) review_learned_colors(seen);
+    if (!outcome.scanned) review_frame(seen);
     const BelievedView view{standing ? standing->pose : tracker_.pose(), seen.head,
                             standing ? standing->uncertainty : tracker_.uncertainty(), options_.head_geometry};
-    if (!outcome.scanned && result_.colors.knows(FieldColor::White) && pools_white()) {
-      const ExtractionResult white = extract_color_samples(field_, intrinsics_, view, seen.image, FieldColor::White,
-                                                           known_colors(), options_.extraction);
-      // Only from a well-registered view: a white region misplaced by pose error would teach white the carpet.
-      if (white.ok() && std::max(white.margin_x_px, white.margin_y_px) <= options_.max_pooled_white_margin_px)
-        white_pool_.add(white.samples);
-    }
     ExtractionResult extraction =
         extract_color_samples(field_, intrinsics_, view, seen.image, color, known_colors(), options_.extraction);
     ++outcome.frames_looked;
@@ -280,7 +291,7 @@ class Session {
   void look_around() {
     for (double pan : options_.localize_pans_rad) {
       settle_head({pan, options_.localize_tilt_rad});
-      for (int i = 0; i < options_.frames_per_localize_pan; ++i) review_learned_colors(frame());
+      for (int i = 0; i < options_.frames_per_localize_pan; ++i) review_frame(frame());
     }
   }
 
@@ -318,6 +329,7 @@ class Session {
   // unlike those it was seen from (under a low sun the side turned away is another color), walking there unless a
   // turn in place shows it.
   void review_other_objects() {
+    const std::size_t pooled_before = white_pool_.sample_count();
     for (std::size_t label = 0; label < appearances_.size(); ++label) {
       if (appearances_[label].empty() || sights_[label].empty()) continue;
       const FieldColor color = static_cast<FieldColor>(label);
@@ -333,9 +345,10 @@ class Session {
         if (!gaze) break;
         sights_[label].push_back(sight_bearing(field_, gaze->object, tracker_.pose()));
         settle_head(gaze->head);
-        for (int i = 0; i < options_.frames_per_look; ++i) review_learned_colors(frame());
+        for (int i = 0; i < options_.frames_per_look; ++i) review_frame(frame());
       }
     }
+    refit_white(pooled_before);
   }
 
   // Where to look at `color` again on the objects `gaze` does not skip (review_view.hpp), predicted with the
@@ -417,9 +430,9 @@ class Session {
   void move_and_learn(const LearningStep& step) {
     StepOutcome outcome = begin(step.color);
     outcome.target = step.target;
+    const std::size_t pooled_before = white_pool_.sample_count();
     go_to(step.target);
     internal::ViewPool samples;
-    const std::size_t pooled_before = white_pool_.sample_count();
     look_for(step.color, outcome, samples);
     for (int move = 0; move < options_.max_repositions && samples.sample_count() < options_.extraction.min_pixels; ++move) {
       const std::optional<world::Pose2D> nearby = nearby_view(step.target, step.color);

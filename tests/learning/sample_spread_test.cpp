@@ -131,6 +131,23 @@ TEST(AgreeingViews, ViewsOfOneSurfaceInAnotherLightStay) {
   EXPECT_EQ(agreeing_views(views, 4, 0.65, 0.1, 24).size(), 12u);
 }
 
+// One view lit twice as brightly as the rest of the pool (heldout-14's floodlit lines beside its poles in the fill)
+// is white in another light. The pool keeps views lit down to 0.35 of its median (its distance from black), so up
+// to 1 / 0.35 = 2.9 times as brightly: a view lit three times as brightly is dropped, as one lit 0.3 times is.
+TEST(AgreeingViews, AViewLitTwiceAsBrightlyStaysOneThreeTimesAsBrightlyDoesNot) {
+  std::mt19937_64 rng(9);
+  const Eigen::Vector3d pole(70, 136, 124), black(0, 128, 128);  // three times as bright is not clipped
+  const auto lit = [&](double factor) -> Eigen::Vector3d { return black + factor * (pole - black); };
+  std::vector<std::vector<cv::Vec3b>> views;
+  for (int frame = 0; frame < 6; ++frame) views.push_back(testing::gaussian_pixels(pole, testing::isotropic(1.5), 200, rng));
+  views.push_back(testing::gaussian_pixels(lit(2.1), testing::isotropic(1.5), 200, rng));
+  views.push_back(testing::gaussian_pixels(lit(0.4), testing::isotropic(1.5), 200, rng));
+  EXPECT_EQ(agreeing_views(views, 4, 0.65, 0.1, 24).size(), 8u);
+  views.push_back(testing::gaussian_pixels(lit(3.0), testing::isotropic(1.5), 200, rng));
+  views.push_back(testing::gaussian_pixels(lit(0.3), testing::isotropic(1.5), 200, rng));
+  EXPECT_EQ(agreeing_views(views, 4, 0.65, 0.1, 24), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5, 6, 7}));
+}
+
 // heldout-13's dim hall: white fitted on 30 line pixels at (96, 115, 135), sd 4.4 in Y and Cb; the dim yellow goal
 // at (68, 90, 146). Along white's shading line the goal is 24 levels darker, within a view's reach; off it 28
 // levels in Cb and 13 in Cr, beyond the 24 levels views of one surface may differ by. A darker view of the lines

@@ -190,5 +190,20 @@ TEST(DimGoal, AGoalTheMapsWhiteReachesButWhitesSamplesDoNotIsLearned) {
   EXPECT_GE(run.recall, 0.9);
 }
 
+// heldout-14's overhead floodlights: start 10 sees no line near enough in its scan or its turn, and white was
+// learned from the beacons' poles in the fill alone (recall 0.25). The lines seen while looking around after the
+// walks are found by the carpet and pooled, though lit 2.1 times as brightly (Table I's seed and global plan).
+TEST(WhiteScan, LinesSeenLookingAroundJoinAWhiteLearnedFromThePolesAlone) {
+  const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-14.json");
+  const std::vector<LearningStep> plan = {{{-600, -300, world::deg_to_rad(180)}, FieldColor::Blue},
+                                          {{0, -900, world::deg_to_rad(30)}, FieldColor::Yellow},
+                                          {{-2400, -1500, world::deg_to_rad(-30)}, FieldColor::Pink}};
+  const PlanRun run = run_plan(scene, 10, 1021, plan, SessionOptions{}, FieldColor::White, true);
+  std::cout << "white: " << run.session.steps.at(1).message << "; recall " << run.recall << "\n";
+  ASSERT_EQ(run.session.steps.at(1).color, FieldColor::White);
+  EXPECT_TRUE(run.session.steps.at(1).learned);
+  EXPECT_GE(run.recall, 0.9);
+}
+
 }  // namespace
 }  // namespace autocolor::learning

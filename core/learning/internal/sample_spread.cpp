@@ -56,12 +56,18 @@ double standard_normal_quantile(double p) {
   return z;
 }
 
+// How far along the shading line brighter than the median a sample may lie: as far as darker (the faces of one view),
+// or, for views from other poses, lit as many times more as the darkest one is lit less (1 / (1 - shading_share)):
+// heldout-14's floodlit lines are 2.1 times as bright as its poles in the fill.
+enum class Brighter { AsDarker, SameRatio };
+
 // robust_spread's reach around a set's median (see the header), built once from the set.
 class SurfaceReach {
  public:
   SurfaceReach(std::span<const cv::Vec3b> samples, const cv::Vec3d& median, double outlier_sds, double shading_share,
-               double face_chroma_share, double min_across_reach = 0)
+               double face_chroma_share, double min_across_reach = 0, Brighter brighter = Brighter::AsDarker)
       : median_(median[0], median[1], median[2]) {
+    assert(brighter == Brighter::AsDarker || shading_share < 1);
     const Eigen::Vector3d from_black = median_ - Eigen::Vector3d(0, 128, 128);
     line_ = from_black.norm() >= 1 ? Eigen::Vector3d(from_black.normalized()) : Eigen::Vector3d::UnitX();
     const std::size_t n = samples.size();
@@ -75,7 +81,11 @@ class SurfaceReach {
     }
     double along_sd = 0;
     std::tie(along_centre_, along_sd) = median_and_sd(along);
-    along_reach_ = std::max(2 * outlier_sds * along_sd, shading_share * from_black.norm());
+    const double sd_reach = 2 * outlier_sds * along_sd;
+    below_reach_ = std::max(sd_reach, shading_share * from_black.norm());
+    above_reach_ = brighter == Brighter::AsDarker
+                       ? below_reach_
+                       : std::max(sd_reach, shading_share / (1 - shading_share) * from_black.norm());
     const double chroma_reach = std::max(face_chroma_share * from_black.tail<2>().norm(), min_across_reach);
     for (std::size_t c = 0; c < 3; ++c) {
       const auto [centre, sd] = median_and_sd(across[c]);
@@ -86,7 +96,7 @@ class SurfaceReach {
 
   bool reaches(const Eigen::Vector3d& pixel) const {
     const auto [along, rest] = split(pixel);
-    bool inside = std::abs(along - along_centre_) <= along_reach_;
+    bool inside = along - along_centre_ >= -below_reach_ && along - along_centre_ <= above_reach_;
     for (std::size_t c = 0; c < 3; ++c)
       inside = inside && std::abs(rest[static_cast<Eigen::Index>(c)] - across_centre_[c]) <= across_reach_[c];
     return inside;
@@ -101,7 +111,7 @@ class SurfaceReach {
   }
 
   Eigen::Vector3d median_, line_;
-  double along_centre_ = 0, along_reach_ = 0;
+  double along_centre_ = 0, below_reach_ = 0, above_reach_ = 0;
   std::array<double, 3> across_centre_{}, across_reach_{};
 };
 }  // namespace
@@ -125,7 +135,8 @@ SurfaceReach view_reach(std::span<const cv::Vec3b> surface, double outlier_sds, 
                         double face_chroma_share, double view_chroma_reach) {
   RobustSpread spread;
   set_ycc_spread(surface, spread);
-  return SurfaceReach(surface, spread.median, outlier_sds, shading_share, face_chroma_share, view_chroma_reach);
+  return SurfaceReach(surface, spread.median, outlier_sds, shading_share, face_chroma_share, view_chroma_reach,
+                      Brighter::SameRatio);
 }
 
 bool reaches_median_of(const SurfaceReach& reach, std::span<const cv::Vec3b> view) {

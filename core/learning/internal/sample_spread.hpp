@@ -33,10 +33,11 @@ RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sd
 // One color pooled from several views (frames), each set of which passed the one-surface test alone. A view whose
 // region registered onto another surface passes it too (a line's region slid onto the goal behind the line, all
 // yellow) and is the pool's outlier: its median lies beyond the reach robust_spread gives a sample of the pooled
-// set, where off the shading line the reach is at least `view_chroma_reach` levels: one surface seen from other
-// poses is lit by other mixes of the lights (heldout-14's white poles, in the fill alone, 10-12 levels bluer in Cb
-// than the floodlit lines), another pigment lies far off (the yellow goal 60 levels from white in Cb). Returns the
-// indices of the non-empty views whose median is within it.
+// set, where off the shading line the reach is at least `view_chroma_reach` levels, and along it a view may be lit
+// as many times more than the pool's median as less (1 / (1 - shading_share)): one surface seen from other poses
+// is lit by other mixes and amounts of the lights (heldout-14's white poles, in the fill alone, 10-12 levels
+// bluer in Cb than the floodlit lines and less than half as bright), another pigment lies far off (the yellow goal
+// 60 levels from white in Cb). Returns the indices of the non-empty views whose median is within it.
 std::vector<std::size_t> agreeing_views(std::span<const std::vector<cv::Vec3b>> views, double outlier_sds,
                                         double shading_share, double face_chroma_share, double view_chroma_reach);
 
