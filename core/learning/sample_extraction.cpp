@@ -211,8 +211,8 @@ cv::Mat1b not_other_known_colors(const Context& context) {
   return allowed;
 }
 
-// The pixels of `region` the map gives another known color whose fitted samples do not reach them (their median
-// lies beyond the reach of a view of that surface: internal::within_view_reach), and the names of those colors.
+// The pixels of `region` the map gives another known color that could not be another view of the surface that
+// color's samples came from (internal::could_be_one_surface), and the names of those colors.
 struct BeyondSamples {
   cv::Mat1b mask;
   int pixels = 0;
@@ -232,8 +232,9 @@ BeyondSamples beyond_their_samples(const Context& context, const cv::Mat1b& regi
     for (int v = 0; v < of_color.rows; ++v)
       for (int u = 0; u < of_color.cols; ++u)
         if (of_color(v, u)) pixels.push_back(context.frame(v, u));
-    if (pixels.empty() || internal::within_view_reach(fitted, pixels, options.outlier_sds, options.max_shading_share,
-                                                      options.face_chroma_share, options.max_chroma_sd))
+    if (pixels.empty() || internal::could_be_one_surface(fitted, pixels, options.outlier_sds,
+                                                         options.max_shading_share, options.face_chroma_share,
+                                                         options.max_chroma_sd))
       continue;
     beyond.mask |= of_color;
     beyond.pixels += static_cast<int>(pixels.size());

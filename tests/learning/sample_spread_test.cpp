@@ -150,17 +150,17 @@ TEST(AgreeingViews, AViewLitTwiceAsBrightlyStaysOneThreeTimesAsBrightlyDoesNot) 
 
 // heldout-13's dim hall: white fitted on 30 line pixels at (96, 115, 135), sd 4.4 in Y and Cb; the dim yellow goal
 // at (68, 90, 146). Along white's shading line the goal is 24 levels darker, within a view's reach; off it 28
-// levels in Cb and 13 in Cr, beyond the 24 levels views of one surface may differ by. A darker view of the lines
-// stays within it.
-TEST(WithinViewReach, TheDimGoalIsNotAnotherViewOfTheLinesWhite) {
+// levels in Cb and 13 in Cr, beyond the 24 levels views of one surface may differ by (and the lines are 30 levels
+// in Cb off the goal's). A darker view of the lines is one surface with them.
+TEST(CouldBeOneSurface, TheDimGoalIsNotAnotherViewOfTheLinesWhite) {
   std::mt19937_64 rng(8);
   const Eigen::Matrix3d line_spread = Eigen::Vector3d(4.4 * 4.4, 4.4 * 4.4, 1.5 * 1.5).asDiagonal();
   const std::vector<cv::Vec3b> lines = testing::gaussian_pixels({96, 115, 135}, line_spread, 30, rng);
   const std::vector<cv::Vec3b> goal = testing::gaussian_pixels({68, 90, 146}, testing::isotropic(1.5), 377, rng);
   const std::vector<cv::Vec3b> shaded_lines = testing::gaussian_pixels({60, 120, 132}, testing::isotropic(2.0), 200, rng);
-  EXPECT_FALSE(within_view_reach(lines, goal, 4, 0.65, 0.1, 24));
-  EXPECT_TRUE(within_view_reach(lines, shaded_lines, 4, 0.65, 0.1, 24));
-  EXPECT_TRUE(within_view_reach(goal, goal, 4, 0.65, 0.1, 0));
+  EXPECT_FALSE(could_be_one_surface(lines, goal, 4, 0.65, 0.1, 24));
+  EXPECT_TRUE(could_be_one_surface(lines, shaded_lines, 4, 0.65, 0.1, 24));
+  EXPECT_TRUE(could_be_one_surface(goal, goal, 4, 0.65, 0.1, 0));
 }
 
 }  // namespace

@@ -41,7 +41,10 @@ PlanRun run_plan(const scenario::Scenario& scene, int start, std::uint64_t seed,
   PlanRun run{run_learning_session(robot, scene.field, scene.start_poses.at(start), plan, tracker, options, rng), 0};
   if (const color::ColorMap* map = run.session.colors.map()) {
     const std::vector<std::string> names(color::kFieldColorNames.begin(), color::kFieldColorNames.end());
-    run.recall = color::evaluate_segmentation(*map, test::ground_truth_frames(scene, 20, 98), names)
+    std::vector<color::LabelledFrame> frames = test::ground_truth_frames(scene, 20, 98);
+    if (corrected.correction())  // seen as the map was learned, through the correction
+      for (color::LabelledFrame& frame : frames) corrected.correction()->apply(frame.image, frame.image);
+    run.recall = color::evaluate_segmentation(*map, frames, names)
                      .per_label[color::label_of(scored)]
                      .recall();
   }

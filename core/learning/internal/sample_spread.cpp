@@ -56,18 +56,12 @@ double standard_normal_quantile(double p) {
   return z;
 }
 
-// How far along the shading line brighter than the median a sample may lie: as far as darker (the faces of one view),
-// or, for views from other poses, lit as many times more as the darkest one is lit less (1 / (1 - shading_share)):
-// heldout-14's floodlit lines are 2.1 times as bright as its poles in the fill.
-enum class Brighter { AsDarker, SameRatio };
-
 // robust_spread's reach around a set's median (see the header), built once from the set.
 class SurfaceReach {
  public:
   SurfaceReach(std::span<const cv::Vec3b> samples, const cv::Vec3d& median, double outlier_sds, double shading_share,
-               double face_chroma_share, double min_across_reach = 0, Brighter brighter = Brighter::AsDarker)
+               double face_chroma_share, double min_across_reach = 0)
       : median_(median[0], median[1], median[2]) {
-    assert(brighter == Brighter::AsDarker || shading_share < 1);
     const Eigen::Vector3d from_black = median_ - Eigen::Vector3d(0, 128, 128);
     line_ = from_black.norm() >= 1 ? Eigen::Vector3d(from_black.normalized()) : Eigen::Vector3d::UnitX();
     const std::size_t n = samples.size();
@@ -81,11 +75,7 @@ class SurfaceReach {
     }
     double along_sd = 0;
     std::tie(along_centre_, along_sd) = median_and_sd(along);
-    const double sd_reach = 2 * outlier_sds * along_sd;
-    below_reach_ = std::max(sd_reach, shading_share * from_black.norm());
-    above_reach_ = brighter == Brighter::AsDarker
-                       ? below_reach_
-                       : std::max(sd_reach, shading_share / (1 - shading_share) * from_black.norm());
+    along_reach_ = std::max(2 * outlier_sds * along_sd, shading_share * from_black.norm());
     const double chroma_reach = std::max(face_chroma_share * from_black.tail<2>().norm(), min_across_reach);
     for (std::size_t c = 0; c < 3; ++c) {
       const auto [centre, sd] = median_and_sd(across[c]);
@@ -96,7 +86,7 @@ class SurfaceReach {
 
   bool reaches(const Eigen::Vector3d& pixel) const {
     const auto [along, rest] = split(pixel);
-    bool inside = along - along_centre_ >= -below_reach_ && along - along_centre_ <= above_reach_;
+    bool inside = std::abs(along - along_centre_) <= along_reach_;
     for (std::size_t c = 0; c < 3; ++c)
       inside = inside && std::abs(rest[static_cast<Eigen::Index>(c)] - across_centre_[c]) <= across_reach_[c];
     return inside;
@@ -111,7 +101,7 @@ class SurfaceReach {
   }
 
   Eigen::Vector3d median_, line_;
-  double along_centre_ = 0, below_reach_ = 0, above_reach_ = 0;
+  double along_centre_ = 0, along_reach_ = 0;
   std::array<double, 3> across_centre_{}, across_reach_{};
 };
 }  // namespace
@@ -130,20 +120,32 @@ RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sd
 }
 
 namespace {
-// agreeing_views' reach around a surface's samples.
-SurfaceReach view_reach(std::span<const cv::Vec3b> surface, double outlier_sds, double shading_share,
-                        double face_chroma_share, double view_chroma_reach) {
-  RobustSpread spread;
-  set_ycc_spread(surface, spread);
-  return SurfaceReach(surface, spread.median, outlier_sds, shading_share, face_chroma_share, view_chroma_reach,
-                      Brighter::SameRatio);
-}
+// A set of samples seen in one view (or pooled from several), its median and agreeing_views' reach around it.
+class ViewOfSurface {
+ public:
+  ViewOfSurface(std::span<const cv::Vec3b> samples, double outlier_sds, double shading_share, double face_chroma_share,
+                double view_chroma_reach)
+      : median_(median_of_set(samples)),
+        reach_(samples, median_, outlier_sds, shading_share, face_chroma_share, view_chroma_reach) {}
 
-bool reaches_median_of(const SurfaceReach& reach, std::span<const cv::Vec3b> view) {
-  RobustSpread own;
-  set_ycc_spread(view, own);
-  return reach.reaches({own.median[0], own.median[1], own.median[2]});
-}
+  // Either within the other's reach: a view of one surface lit more brightly than another is the other lit less,
+  // and the shading line of a clipped view points elsewhere (heldout-14's floodlit lines, Y 251, lie 28 levels
+  // off the shading line of its poles in the fill in Cb; the poles lie 13 off the lines').
+  bool same_surface_as(const ViewOfSurface& other) const {
+    return reach_.reaches(as_vector(other.median_)) || other.reach_.reaches(as_vector(median_));
+  }
+
+ private:
+  static cv::Vec3d median_of_set(std::span<const cv::Vec3b> samples) {
+    RobustSpread spread;
+    set_ycc_spread(samples, spread);
+    return spread.median;
+  }
+  static Eigen::Vector3d as_vector(const cv::Vec3d& v) { return {v[0], v[1], v[2]}; }
+
+  cv::Vec3d median_;
+  SurfaceReach reach_;
+};
 }  // namespace
 
 std::vector<std::size_t> agreeing_views(std::span<const std::vector<cv::Vec3b>> views, double outlier_sds,
@@ -152,17 +154,19 @@ std::vector<std::size_t> agreeing_views(std::span<const std::vector<cv::Vec3b>> 
   for (const std::vector<cv::Vec3b>& view : views) pooled.insert(pooled.end(), view.begin(), view.end());
   std::vector<std::size_t> kept;
   if (pooled.empty()) return kept;
-  const SurfaceReach reach = view_reach(pooled, outlier_sds, shading_share, face_chroma_share, view_chroma_reach);
+  const ViewOfSurface pool(pooled, outlier_sds, shading_share, face_chroma_share, view_chroma_reach);
   for (std::size_t v = 0; v < views.size(); ++v)
-    if (!views[v].empty() && reaches_median_of(reach, views[v])) kept.push_back(v);
+    if (!views[v].empty() &&
+        pool.same_surface_as(ViewOfSurface(views[v], outlier_sds, shading_share, face_chroma_share, view_chroma_reach)))
+      kept.push_back(v);
   return kept;
 }
 
-bool within_view_reach(std::span<const cv::Vec3b> surface, std::span<const cv::Vec3b> view, double outlier_sds,
+bool could_be_one_surface(std::span<const cv::Vec3b> surface, std::span<const cv::Vec3b> view, double outlier_sds,
                        double shading_share, double face_chroma_share, double view_chroma_reach) {
   assert(!surface.empty() && !view.empty());
-  return reaches_median_of(view_reach(surface, outlier_sds, shading_share, face_chroma_share, view_chroma_reach),
-                           view);
+  return ViewOfSurface(surface, outlier_sds, shading_share, face_chroma_share, view_chroma_reach)
+      .same_surface_as(ViewOfSurface(view, outlier_sds, shading_share, face_chroma_share, view_chroma_reach));
 }
 
 std::optional<RobustSpread> censored_spread(std::span<const cv::Vec3b> samples, double outlier_sds,

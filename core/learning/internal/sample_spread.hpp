@@ -33,18 +33,19 @@ RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sd
 // One color pooled from several views (frames), each set of which passed the one-surface test alone. A view whose
 // region registered onto another surface passes it too (a line's region slid onto the goal behind the line, all
 // yellow) and is the pool's outlier: its median lies beyond the reach robust_spread gives a sample of the pooled
-// set, where off the shading line the reach is at least `view_chroma_reach` levels, and along it a view may be lit
-// as many times more than the pool's median as less (1 / (1 - shading_share)): one surface seen from other poses
-// is lit by other mixes and amounts of the lights (heldout-14's white poles, in the fill alone, 10-12 levels
-// bluer in Cb than the floodlit lines and less than half as bright), another pigment lies far off (the yellow goal
-// 60 levels from white in Cb). Returns the indices of the non-empty views whose median is within it.
+// set, and the pool's median beyond the reach around the view's own samples. Off the shading line either reach is
+// at least `view_chroma_reach` levels: one surface seen from other poses is lit by other mixes of the lights
+// (heldout-14's white poles, in the fill alone, 10-12 levels bluer in Cb than the floodlit lines), another pigment
+// lies far off (the yellow goal 60 levels from white in Cb). Tested both ways, a view lit up to 1 / (1 -
+// shading_share) times as brightly as the pool stays (the poles are within the reach around the lines, 2.1 times
+// as bright, though the lines are not within theirs). Returns the indices of the non-empty views that agree so.
 std::vector<std::size_t> agreeing_views(std::span<const std::vector<cv::Vec3b>> views, double outlier_sds,
                                         double shading_share, double face_chroma_share, double view_chroma_reach);
 
-// Whether `view` (non-empty) could be another view of the surface `surface` (non-empty) was sampled from: its
-// median within the reach agreeing_views gives a view of a pool, around `surface`'s samples.
-bool within_view_reach(std::span<const cv::Vec3b> surface, std::span<const cv::Vec3b> view, double outlier_sds,
-                       double shading_share, double face_chroma_share, double view_chroma_reach);
+// Whether two non-empty sets of samples could be two views of one surface, as agreeing_views tests a view and its
+// pool.
+bool could_be_one_surface(std::span<const cv::Vec3b> surface, std::span<const cv::Vec3b> view, double outlier_sds,
+                          double shading_share, double face_chroma_share, double view_chroma_reach);
 
 // A surface at the camera's black level in a channel (heldout-13's carpet at 180 lux, its red and blue): that
 // channel's noise piles up at the clip and spreads far above it through the sRGB curve's toe (Cb 111-114 for 70% of
