@@ -51,6 +51,15 @@ PlanRun run_plan(const scenario::Scenario& scene, int start, std::uint64_t seed,
   return run;
 }
 
+// The plan's last step learned `color`, and the map reaches Table I's 90% recall on it (the run's scored color).
+void expect_last_step_learned(const PlanRun& run, FieldColor color) {
+  const StepOutcome& last = run.session.steps.back();
+  std::cout << color::name_of(color) << ": " << last.message << "; recall " << run.recall << "\n";
+  ASSERT_EQ(last.color, color);
+  EXPECT_TRUE(last.learned);
+  EXPECT_GE(run.recall, 0.9);
+}
+
 // heldout-9's low sun from +x lights the beacons' sides turned to it twice as bright as the carpet and leaves the
 // others at a third. Its start 6's global plan learns pink on the blue-pink beacon from its shaded side; the
 // map then missed the lit pinks (recall 0.54 over Table I's frames). The last look around sees a lit pink band.
@@ -149,13 +158,10 @@ TEST(WhiteScan, AViewOfTheGoalBehindTheLineIsDroppedFromWhitesPool) {
                                           {{-600, 900, world::deg_to_rad(0)}, FieldColor::Yellow}};
   const PlanRun run = run_plan(scene, 1, 4012, plan, SessionOptions{}, FieldColor::Yellow);
   const StepOutcome& white = run.session.steps.at(1);
-  const StepOutcome& yellow = run.session.steps.back();
-  std::cout << "white: " << white.message << "\nyellow: " << yellow.message << "; recall " << run.recall << "\n";
+  std::cout << "white: " << white.message << "\n";
   ASSERT_EQ(white.color, FieldColor::White);
   EXPECT_NE(white.message.find("unlike the others dropped"), std::string::npos);
-  ASSERT_EQ(yellow.color, FieldColor::Yellow);
-  EXPECT_TRUE(yellow.learned);
-  EXPECT_GE(run.recall, 0.9);
+  expect_last_step_learned(run, FieldColor::Yellow);
 }
 
 // heldout-9's low sun from +x: start 3's global plan looks at the pink band of the blue-pink beacon from 1.2 m,
@@ -167,12 +173,7 @@ TEST(SunlitBeacon, ABandLitOnOneSideAndShadedOnTheOtherIsOneSurface) {
   const std::vector<LearningStep> plan = {{{1200, 300, world::deg_to_rad(180)}, FieldColor::Blue},
                                           {{2400, -900, world::deg_to_rad(60)}, FieldColor::Yellow},
                                           {{2400, 300, world::deg_to_rad(120)}, FieldColor::Pink}};
-  const PlanRun run = run_plan(scene, 3, 14, plan, SessionOptions{}, FieldColor::Pink);
-  const StepOutcome& pink = run.session.steps.back();
-  std::cout << "pink: " << pink.message << "; recall " << run.recall << "\n";
-  ASSERT_EQ(pink.color, FieldColor::Pink);
-  EXPECT_TRUE(pink.learned);
-  EXPECT_GE(run.recall, 0.9);
+  expect_last_step_learned(run_plan(scene, 3, 14, plan, SessionOptions{}, FieldColor::Pink), FieldColor::Pink);
 }
 
 // heldout-13's dim hall (180 lux, 3000 K): start 1 learns white from 30 line pixels, and the map's white, blurred for
@@ -185,12 +186,8 @@ TEST(DimGoal, AGoalTheMapsWhiteReachesButWhitesSamplesDoNotIsLearned) {
                                           {{0, 1500, world::deg_to_rad(180)}, FieldColor::Pink},
                                           {{-600, 900, world::deg_to_rad(-30)}, FieldColor::Yellow}};
   const PlanRun run = run_plan(scene, 1, 12, plan, SessionOptions{}, FieldColor::Yellow, true);
-  const StepOutcome& yellow = run.session.steps.back();
-  std::cout << "yellow: " << yellow.message << "; recall " << run.recall << "\n";
-  ASSERT_EQ(yellow.color, FieldColor::Yellow);
-  EXPECT_TRUE(yellow.learned);
-  EXPECT_NE(yellow.message.find("the map calls white are unlike its samples"), std::string::npos);
-  EXPECT_GE(run.recall, 0.9);
+  expect_last_step_learned(run, FieldColor::Yellow);
+  EXPECT_NE(run.session.steps.back().message.find("the map calls white are unlike its samples"), std::string::npos);
 }
 
 // heldout-14's overhead floodlights: start 10 sees no line near enough in its scan or its turn, and white was
