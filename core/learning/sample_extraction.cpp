@@ -490,7 +490,7 @@ std::vector<std::vector<ExtractionResult>> sample_each_surface(const world::Fiel
   const internal::KnownColorLabels known_labels = internal::known_color_labels(known.map);
   std::vector<std::vector<ExtractionResult>> results;
   for (FieldColor color : colors) {
-    const Context context{field,      intrinsics,   view, camera, predicted, frame, classified, known_labels,
+    const Context context{field, intrinsics, view, camera, predicted, frame, classified, known_labels,
                           known.fitted_samples, color, options};
     std::vector<ExtractionResult>& of_color = results.emplace_back();
     for (const Surface& surface : surfaces_of_color(field, color)) of_color.push_back(sample_surface(context, surface));

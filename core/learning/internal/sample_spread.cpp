@@ -163,7 +163,7 @@ std::vector<std::size_t> agreeing_views(std::span<const std::vector<cv::Vec3b>> 
 }
 
 bool could_be_one_surface(std::span<const cv::Vec3b> surface, std::span<const cv::Vec3b> view, double outlier_sds,
-                       double shading_share, double face_chroma_share, double view_chroma_reach) {
+                          double shading_share, double face_chroma_share, double view_chroma_reach) {
   assert(!surface.empty() && !view.empty());
   return ViewOfSurface(surface, outlier_sds, shading_share, face_chroma_share, view_chroma_reach)
       .same_surface_as(ViewOfSurface(view, outlier_sds, shading_share, face_chroma_share, view_chroma_reach));
