@@ -45,10 +45,11 @@ std::optional<Gaze> choose_gaze(const world::FieldStructure& field, const world:
                 static_cast<int>(i), static_cast<int>(b), 0};
       const world::CameraPose camera = world::camera_pose(body, gaze.head, {}, geometry);
       const Surface part = Surface::part(gaze.object, gaze.band);
-      cv::Mat1b mask = render_structure(field, intrinsics, camera).mask_of(part);
+      const StructureView predicted = render_structure(field, intrinsics, camera);
+      cv::Mat1b mask = predicted.mask_of(part);
       gaze.visible_pixels = cv::countNonZero(mask);
       if (gaze.visible_pixels == 0) continue;
-      const int silhouette = cv::countNonZero(render_object(field, gaze.object, intrinsics, camera).mask_of(part));
+      const int silhouette = predicted.silhouette_pixels(part);
       gaze.occluded_share = 1.0 - gaze.visible_pixels / std::max(1, silhouette);
       // The image shift one sigma of position error causes at the object's range (small-angle); the heading
       // error the extraction registers away by the known colors around the band.

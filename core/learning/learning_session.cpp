@@ -113,22 +113,31 @@ class Session {
   }
 
   // Every frame away from the start scan (at planned poses, looking around, closing looks): the planned colors'
-  // review, and the lines and poles seen from there for white's pool.
+  // review, and the lines and poles seen from there for white's pool. The structure is rendered and the frame
+  // classified once for all of them, with the map as it was when the frame came, before any refit.
   void review_frame(const agent::CameraFrame& seen) {
-    review_learned_colors(seen);
-    pool_white(seen);
+    std::vector<FieldColor> colors = reviewed_colors();
+    const bool pooling = result_.colors.knows(FieldColor::White) && pools_white();
+    if (pooling) colors.push_back(FieldColor::White);
+    if (colors.empty()) return;
+    const BelievedView view{tracker_.pose(), seen.head, tracker_.uncertainty(), options_.head_geometry};
+    std::vector<std::vector<ExtractionResult>> views =
+        extract_each_surface(field_, intrinsics_, view, seen.image, colors, known_colors(), options_.extraction);
+    if (pooling) {
+      pool_white(views.back());
+      views.pop_back();
+      colors.pop_back();
+    }
+    review_learned_colors(colors, views);
   }
 
-  void pool_white(const agent::CameraFrame& seen) {
-    if (!result_.colors.knows(FieldColor::White) || !pools_white()) return;
-    const BelievedView view{tracker_.pose(), seen.head, tracker_.uncertainty(), options_.head_geometry};
-    const ExtractionResult white = extract_color_samples(field_, intrinsics_, view, seen.image, FieldColor::White,
-                                                         known_colors(), options_.extraction);
-    // Only from a well-registered view: a white region misplaced by pose error would teach white the carpet. Lines
-    // found by the carpet are the pixels near them that the known carpet and objects are not, whatever the reach.
-    if (white.ok() && (white.found_by_carpet ||
-                       std::max(white.margin_x_px, white.margin_y_px) <= options_.max_pooled_white_margin_px))
-      white_pool_.add(white.samples);
+  // Only from a well-registered view: a white region misplaced by pose error would teach white the carpet. Lines
+  // found by the carpet are the pixels near them that the known carpet and objects are not, whatever the reach.
+  void pool_white(std::vector<ExtractionResult>& surfaces) {
+    const ExtractionResult* white = most_samples_taken(surfaces);
+    if (white && (white->found_by_carpet ||
+                  std::max(white->margin_x_px, white->margin_y_px) <= options_.max_pooled_white_margin_px))
+      white_pool_.add(white->samples);
   }
 
   // Samples `color` in one frame into `samples`, keeping the outcome's counts. `standing`: the robot has not
@@ -295,19 +304,21 @@ class Session {
     }
   }
 
-  // A planned color's objects in view in a light its model misses: refit it on all its appearances.
-  void review_learned_colors(const agent::CameraFrame& seen) {
-    if (!options_.review.enabled || !result_.colors.map()) return;
+  // The planned colors whose appearances the review still collects.
+  std::vector<FieldColor> reviewed_colors() const {
     std::vector<FieldColor> reviewed;
+    if (!options_.review.enabled || !result_.colors.map()) return reviewed;
     for (std::size_t label = 0; label < appearances_.size(); ++label)
       if (!appearances_[label].empty() &&
           appearances_[label].size() < static_cast<std::size_t>(options_.review.max_appearances))
         reviewed.push_back(static_cast<FieldColor>(label));
-    if (reviewed.empty()) return;
-    const BelievedView view{tracker_.pose(), seen.head, tracker_.uncertainty(), options_.head_geometry};
-    // Every color is extracted with the map as it was when the frame came, before any refit below.
-    const std::vector<std::vector<ExtractionResult>> views = extract_each_surface(
-        field_, intrinsics_, view, seen.image, reviewed, known_colors(), options_.extraction);
+    return reviewed;
+  }
+
+  // A planned color's objects in view in a light its model misses: refit it on all its appearances. `views` holds
+  // each reviewed color's surfaces in the frame.
+  void review_learned_colors(std::span<const FieldColor> reviewed,
+                             const std::vector<std::vector<ExtractionResult>>& views) {
     for (std::size_t i = 0; i < reviewed.size(); ++i) {
       const FieldColor color = reviewed[i];
       std::vector<std::vector<cv::Vec3b>>& appearances = appearances_[color::label_of(color)];

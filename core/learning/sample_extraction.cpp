@@ -311,10 +311,8 @@ ExtractionResult sample_surface(const Context& context, const Surface& surface) 
   cv::Mat1b region = context.predicted.mask_of(surface);
   result.predicted_pixels = static_cast<std::size_t>(cv::countNonZero(region));
   result.silhouette_pixels = result.predicted_pixels;
-  if (surface.kind == SurfaceKind::ObjectPart) {
-    const StructureView alone = render_object(context.field, surface.object, context.intrinsics, context.camera);
-    result.silhouette_pixels = static_cast<std::size_t>(cv::countNonZero(alone.mask_of(surface)));
-  }
+  if (surface.kind == SurfaceKind::ObjectPart)
+    result.silhouette_pixels = static_cast<std::size_t>(context.predicted.silhouette_pixels(surface));
   if (result.silhouette_pixels == 0) {
     result.message = name + " is not in view";
     return result;
@@ -503,21 +501,24 @@ std::vector<std::vector<ExtractionResult>> sample_each_surface(const world::Fiel
 ExtractionResult extract_color_samples(const world::FieldStructure& field, const world::CameraIntrinsics& intrinsics,
                                        const BelievedView& view, const color::YccImage& frame, FieldColor color,
                                        const KnownColors& known, const ExtractionOptions& options) {
-  std::optional<ExtractionResult> best_taken, best_rejected;
   std::vector<std::vector<ExtractionResult>> sampled =
       sample_each_surface(field, intrinsics, view, frame, {&color, 1}, known, options);
-  for (ExtractionResult& result : sampled.front()) {
-    if (result.ok()) {
-      if (!best_taken || result.samples.size() > best_taken->samples.size()) best_taken = std::move(result);
-    } else if (!best_rejected || result.silhouette_pixels > best_rejected->silhouette_pixels) {
-      best_rejected = std::move(result);
-    }
-  }
-  if (best_taken) return std::move(*best_taken);
-  if (best_rejected) return std::move(*best_rejected);
+  std::vector<ExtractionResult>& of_color = sampled.front();
+  if (ExtractionResult* taken = most_samples_taken(of_color)) return std::move(*taken);
+  const auto largest_rejected = std::max_element(
+      of_color.begin(), of_color.end(),
+      [](const ExtractionResult& a, const ExtractionResult& b) { return a.silhouette_pixels < b.silhouette_pixels; });
+  if (largest_rejected != of_color.end()) return std::move(*largest_rejected);
   ExtractionResult nothing;
   nothing.message = std::string("the structure has no surface of color ") + std::string(color::name_of(color));
   return nothing;
+}
+
+ExtractionResult* most_samples_taken(std::span<ExtractionResult> results) {
+  ExtractionResult* best = nullptr;
+  for (ExtractionResult& result : results)
+    if (result.ok() && (!best || result.samples.size() > best->samples.size())) best = &result;
+  return best;
 }
 
 std::vector<std::vector<ExtractionResult>> extract_each_surface(const world::FieldStructure& field,

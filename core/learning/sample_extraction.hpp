@@ -104,7 +104,7 @@ struct ExtractionOptions {
 // were never seen on (heldout-13's dim yellow goal, 28 levels from the lines' white in Cb, all white in a map fitted
 // on 30 line pixels, yellow not yet known).
 struct KnownColors {
-  KnownColors(const color::ColorMap* map = nullptr) : map(map) {}  // NOLINT: a map alone, no samples kept
+  KnownColors(const color::ColorMap* known_map = nullptr) : map(known_map) {}  // NOLINT: a map alone, no samples kept
   const color::ColorMap* map = nullptr;
   std::array<std::span<const cv::Vec3b>, color::kFieldColorCount> fitted_samples{};
 };
@@ -143,5 +143,8 @@ std::vector<std::vector<ExtractionResult>> extract_each_surface(const world::Fie
                                                                 std::span<const FieldColor> colors,
                                                                 const KnownColors& known,
                                                                 const ExtractionOptions& options = {});
+
+// Of one color's surfaces, the one that gave the most samples; nullptr when none gave any.
+ExtractionResult* most_samples_taken(std::span<ExtractionResult> results);
 
 }  // namespace autocolor::learning

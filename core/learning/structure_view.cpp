@@ -1,5 +1,6 @@
 #include "core/learning/structure_view.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -26,8 +27,8 @@ int band_at_height(const world::FieldObject& object, double z) {
 }
 
 // The pixels an object can cover: a rectangle around its bounding corners' images (the whole image when one is
-// behind the camera), a pixel beyond for rounding. A field's clutter and robots each cover a few percent of a view,
-// and a ray need not be cast at the rest.
+// behind the camera, none when all are: every pixel's ray points ahead), a pixel beyond for rounding. A field's
+// clutter and robots each cover a few percent of a view, and a ray need not be cast at the rest.
 struct ImageExtent {
   int object;
   int u_begin, u_end, v_begin, v_end;  // half-open
@@ -37,7 +38,12 @@ std::optional<ImageExtent> image_extent(const world::FieldStructure& field, int 
                                         const world::CameraIntrinsics& intrinsics, const world::CameraPose& camera) {
   ImageExtent extent{object, 0, intrinsics.width, 0, intrinsics.height};
   double u_low = std::numeric_limits<double>::infinity(), u_high = -u_low, v_low = u_low, v_high = -u_low;
-  for (const Eigen::Vector3d& corner : internal::bounding_corners(field.objects[static_cast<std::size_t>(object)])) {
+  const auto corners = internal::bounding_corners(field.objects[static_cast<std::size_t>(object)]);
+  if (std::all_of(corners.begin(), corners.end(), [&](const Eigen::Vector3d& corner) {
+        return (camera.field_from_camera.transpose() * (corner - camera.position)).z() <= 0;
+      }))
+    return std::nullopt;
+  for (const Eigen::Vector3d& corner : corners) {
     const std::optional<Eigen::Vector2d> pixel = world::project(intrinsics, camera, corner);
     if (!pixel) return extent;
     u_low = std::min(u_low, pixel->x()), u_high = std::max(u_high, pixel->x());
@@ -56,7 +62,8 @@ StructureView render(const world::FieldStructure& field, std::optional<int> only
                      const world::CameraIntrinsics& intrinsics, const world::CameraPose& camera) {
   StructureView view{cv::Mat1w(intrinsics.height, intrinsics.width, kNothingCode),
                      cv::Mat1f(intrinsics.height, intrinsics.width, std::numeric_limits<float>::infinity()),
-                     color::LabelImage(intrinsics.height, intrinsics.width, color::kUnknownLabel)};
+                     color::LabelImage(intrinsics.height, intrinsics.width, color::kUnknownLabel),
+                     std::vector<int>(kFirstPartCode + field.objects.size() * kSlotsPerObject, 0)};
   const int first = only_object.value_or(0);
   const int last = only_object ? *only_object + 1 : static_cast<int>(field.objects.size());
   std::vector<ImageExtent> extents;
@@ -80,9 +87,12 @@ StructureView render(const world::FieldStructure& field, std::optional<int> only
         if (u < extent->u_begin || u >= extent->u_end) continue;
         const world::FieldObject& object = field.objects[static_cast<std::size_t>(extent->object)];
         const std::optional<double> t = internal::hit_object(camera.position, ray, object);
-        if (t && *t < nearest) {
+        if (!t) continue;
+        const Surface part = Surface::part(extent->object, band_at_height(object, camera.position.z() + *t * ray.z()));
+        ++view.silhouette_counts[surface_code(part)];
+        if (*t < nearest) {
           nearest = *t;
-          surface = Surface::part(extent->object, band_at_height(object, camera.position.z() + *t * ray.z()));
+          surface = part;
         }
       }
       if (!only_object && surface.kind == SurfaceKind::Nothing && ray.z() < -1e-9) {
@@ -143,6 +153,11 @@ cv::Mat1b StructureView::mask_of(const Surface& wanted) const {
   cv::Mat1b mask;
   cv::compare(surface, surface_code(wanted), mask, cv::CMP_EQ);
   return mask;
+}
+
+int StructureView::silhouette_pixels(const Surface& part) const {
+  assert(part.kind == SurfaceKind::ObjectPart);
+  return silhouette_counts.at(surface_code(part));
 }
 
 StructureView render_structure(const world::FieldStructure& field, const world::CameraIntrinsics& intrinsics,

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include <opencv2/core/mat.hpp>
 
@@ -45,9 +46,14 @@ struct StructureView {
   cv::Mat1w surface;   // surface_code() of the first surface each pixel's centre ray meets
   cv::Mat1f depth_mm;  // distance along that ray; +inf where it meets nothing
   color::LabelImage labels;  // label_of(surface color), kUnknownLabel where the surface has none
+  // Per surface code, the pixels whose ray meets that object part with every other object ignored: its
+  // unoccluded silhouette, counted as the render tests each object anyway.
+  std::vector<int> silhouette_counts;
 
   // Pixels showing `surface` (255) and the rest (0).
   cv::Mat1b mask_of(const Surface& surface) const;
+  // The pixels of an object part's unoccluded silhouette (render_object's mask_of(part), without a second render).
+  int silhouette_pixels(const Surface& part) const;
 };
 
 // Ray-casts every pixel centre: objects (beacons as banded cylinders, goals and robots as boxes, the ball as a

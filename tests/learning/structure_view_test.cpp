@@ -78,6 +78,35 @@ TEST(StructureView, CullingByImageExtentMeetsWhatTestingEveryObjectMeets) {
   EXPECT_GT(hits, pixels / 20);  // the poses do see the objects
 }
 
+// The silhouettes counted in the full render are each object's pixels with every other object removed (testing
+// every object at every pixel on a field of that object alone), band by band as the object rendered alone has them.
+TEST(StructureView, SilhouetteCountsAreEachObjectAloneTestedAtEveryPixel) {
+  const world::FieldStructure field = autocolor::test::legged_league_field();
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> x(-2500, 2500), y(-1700, 1700), angle(-3.1, 3.1), tilt(-0.6, 0.3);
+  long silhouettes = 0;
+  for (int trial = 0; trial < 30; ++trial) {
+    const world::CameraPose camera = world::camera_pose({x(rng), y(rng), angle(rng)}, {0.9 * angle(rng) / 3.1, tilt(rng)});
+    const StructureView view = render_structure(field, kErs7, camera);
+    for (int object = 0; object < static_cast<int>(field.objects.size()); ++object) {
+      world::FieldStructure alone = field;
+      alone.objects = {field.objects[static_cast<std::size_t>(object)]};
+      const int oracle = cv::countNonZero(test::cast_every_object(alone, kErs7, camera).object == 0);
+      const StructureView rendered_alone = render_object(field, object, kErs7, camera);
+      int counted = 0;
+      for (int band = Surface::kBelowBands; band < static_cast<int>(field.objects[object].bands.size()); ++band) {
+        const Surface part = Surface::part(object, band);
+        EXPECT_EQ(view.silhouette_pixels(part), cv::countNonZero(rendered_alone.mask_of(part)))
+            << "trial " << trial << " object " << object << " band " << band;
+        counted += view.silhouette_pixels(part);
+      }
+      EXPECT_EQ(counted, oracle) << "trial " << trial << " object " << object;
+      silhouettes += counted > 0;
+    }
+  }
+  EXPECT_GT(silhouettes, 20);  // the poses do see objects
+}
+
 TEST(StructureView, BeaconBandsStackAndDepthIsTheClosedFormDistance) {
   world::FieldStructure field;
   world::FieldObject beacon;

@@ -28,8 +28,9 @@ world::FieldStructure field_with_goalkeeper() {
 double learner_hidden_share(const world::FieldStructure& field, int object, int band, const world::CameraPose& camera,
                             const world::CameraIntrinsics& intrinsics) {
   const learning::Surface part = learning::Surface::part(object, band);
-  const int alone = cv::countNonZero(learning::render_object(field, object, intrinsics, camera).mask_of(part));
-  const int seen = cv::countNonZero(learning::render_structure(field, intrinsics, camera).mask_of(part));
+  const learning::StructureView predicted = learning::render_structure(field, intrinsics, camera);
+  const int alone = predicted.silhouette_pixels(part);
+  const int seen = cv::countNonZero(predicted.mask_of(part));
   return alone > 0 ? 1.0 - static_cast<double>(seen) / alone : 0.0;
 }
 
