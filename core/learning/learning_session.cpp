@@ -21,7 +21,7 @@ std::string SessionOptions::validation_error() const {
     return "max_corrective_walks must be >= 0, the arrival tolerances > 0";
   if (max_settle_frames < 0 || !(settled_head_rad > 0)) return "max_settle_frames must be >= 0, settled_head_rad > 0";
   if (!(max_walk_s > 0)) return "max_walk_s must be > 0";
-  if (max_route_legs < 1) return "max_route_legs must be >= 1";
+  if (max_route_legs < 1 || !(max_leg_mm > 0)) return "max_route_legs must be >= 1, max_leg_mm > 0";
   if (std::string error = route.validation_error(); !error.empty()) return "route: " + error;
   if (trusted_scanned_white_samples < 1) return "trusted_scanned_white_samples must be >= 1";
   if (!(turned_position_sd_mm >= 0)) return "turned_position_sd_mm must be >= 0";
@@ -269,7 +269,8 @@ class Session {
 
   void walk_to(const world::Pose2D& target) {
     for (int leg = 1; leg < options_.max_route_legs; ++leg) {
-      const world::Pose2D next = world::next_leg(router_, tracker_.pose(), target);
+      const world::Pose2D next =
+          world::shortened_leg(tracker_.pose(), world::next_leg(router_, tracker_.pose(), target), options_.max_leg_mm);
       walk_leg(next);
       if (next.x == target.x && next.y == target.y) return;
     }

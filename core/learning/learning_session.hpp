@@ -81,9 +81,13 @@ struct SessionOptions {
   double settled_head_rad = 0.02;
   double max_walk_s = 90;               // a walk not done by then is stopped where it is
   // Walks go around the field's objects by way of the router's waypoints, each leg re-routed from the belief
-  // where the last one ended; a walk takes at most this many legs before heading straight for its target.
+  // where the last one ended and at most max_leg_mm long; a walk takes at most this many legs before heading
+  // straight for its target. A leg is walked open loop from the legs' odometry, and over heldout-10's 5 m leg
+  // the gait's drift took the body 320 mm off its line into a robot, which the legs went on measuring as steps:
+  // the belief ran 1.2 m ahead of the body.
   world::RouteOptions route;
-  int max_route_legs = 6;
+  double max_leg_mm = 1000;
+  int max_route_legs = 12;
   // On arriving, before the look, the robot looks around where it stands so that the tracker corrects what the
   // walk left (a 17° heading error put a pink band's anchor beyond the anchor search): the head at each of these
   // pans, at a tilt that sees the lines and the landmarks, for a few frames each.

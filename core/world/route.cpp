@@ -1,6 +1,7 @@
 #include "core/world/route.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -106,6 +107,15 @@ std::vector<Pose2D> leg_ends(const std::vector<Eigen::Vector2d>& waypoints, cons
 
 Pose2D next_leg(const Router& router, const Pose2D& from, const Pose2D& to) {
   return leg_ends(router.waypoints(from.position(), to.position()), to).front();
+}
+
+Pose2D shortened_leg(const Pose2D& from, const Pose2D& end, double max_length_mm) {
+  assert(max_length_mm > 0);
+  const Eigen::Vector2d way = end.position() - from.position();
+  const double length = way.norm();
+  if (length <= max_length_mm) return end;
+  const Eigen::Vector2d point = from.position() + way * (max_length_mm / length);
+  return {point.x(), point.y(), end.theta};
 }
 
 double route_length(const Eigen::Vector2d& from, const std::vector<Eigen::Vector2d>& waypoints) {

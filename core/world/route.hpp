@@ -60,6 +60,10 @@ std::vector<Pose2D> leg_ends(const std::vector<Eigen::Vector2d>& waypoints, cons
 // Where a walk from `from` to `to` goes next: the end of its first leg.
 Pose2D next_leg(const Router& router, const Pose2D& from, const Pose2D& to);
 
+// The end of a leg at most `max_length_mm` long towards `end`: `end` when it is that near, else the point that far
+// along the way with `end`'s heading (the same turn as walking to `end` in one leg, made on the first).
+Pose2D shortened_leg(const Pose2D& from, const Pose2D& end, double max_length_mm);
+
 // A route's length (mm) from `from` through `waypoints`.
 double route_length(const Eigen::Vector2d& from, const std::vector<Eigen::Vector2d>& waypoints);
 

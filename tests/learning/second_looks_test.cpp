@@ -1,6 +1,6 @@
 // Learning sessions against the simulated ERS-7 in hard scenes: a color seen later in another light joins its model
 // (appearance_review.hpp), a band hidden where the walk ended is looked at from nearby, white's scan, a sunlit band,
-// a dim goal the map's white reaches.
+// a dim goal the map's white reaches, a long walk among robots.
 
 #include <iostream>
 #include <random>
@@ -24,6 +24,7 @@ namespace {
 struct PlanRun {
   SessionResult session;
   double recall = 0;  // of the color over the ground-truth frames
+  int blocked_steps = 0;  // the simulated body's steps an obstacle stopped
 };
 
 // `lens_corrected`: the vignetting correction is measured at the start first and applied, as in Table I's runs.
@@ -38,7 +39,9 @@ PlanRun run_plan(const scenario::Scenario& scene, int start, std::uint64_t seed,
   agent::Robot& robot = lens_corrected ? static_cast<agent::Robot&>(corrected) : simulated;
   std::mt19937_64 rng(seed), filter_rng(seed + 7);
   KnownColorTracker tracker(robot, scene.field, filter_rng);
-  PlanRun run{run_learning_session(robot, scene.field, scene.start_poses.at(start), plan, tracker, options, rng), 0};
+  PlanRun run{run_learning_session(robot, scene.field, scene.start_poses.at(start), plan, tracker, options, rng), 0,
+              0};
+  run.blocked_steps = simulated.blocked_steps();
   if (const color::ColorMap* map = run.session.colors.map()) {
     const std::vector<std::string> names(color::kFieldColorNames.begin(), color::kFieldColorNames.end());
     std::vector<color::LabelledFrame> frames = test::ground_truth_frames(scene, 20, 98);
@@ -83,15 +86,18 @@ TEST(SecondLooks, PinkSeenInTheSunAfterItsShadedSideWasLearnedJoinsItsModel) {
 
 // heldout-10's eight robots: start 3's global plan looks for pink from (1800, -1500, -120 deg), where the walk left
 // the robot with the pink band 43% behind a defender (the learner takes at most 35%). From nearby it is in view.
+// Walked in one leg a walk, as when this was found: in legs of a metre this seed's walk ends where the band shows.
 TEST(SecondLooks, ABandHiddenBehindARobotWhereTheWalkEndedIsLookedAtFromNearby) {
   const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-10.json");
   const std::vector<LearningStep> plan = {{{2400, -900, world::deg_to_rad(60)}, FieldColor::Yellow},
                                           {{1200, -900, world::deg_to_rad(180)}, FieldColor::Blue},
                                           {{1800, -1500, world::deg_to_rad(-120)}, FieldColor::Pink}};
-  SessionOptions staying;
+  SessionOptions repositioning;
+  repositioning.max_leg_mm = 1e6;
+  SessionOptions staying = repositioning;
   staying.max_repositions = 0;
   const PlanRun stayed = run_plan(scene, 3, 14, plan, staying, FieldColor::Pink);
-  const PlanRun moved = run_plan(scene, 3, 14, plan, SessionOptions{}, FieldColor::Pink);
+  const PlanRun moved = run_plan(scene, 3, 14, plan, repositioning, FieldColor::Pink);
   std::cout << "pink from where the walk ended: " << stayed.session.steps.back().message << "\nfrom nearby: "
             << moved.session.steps.back().message << "; recall " << moved.recall << "\n";
   EXPECT_FALSE(stayed.session.steps.back().learned);
@@ -203,6 +209,27 @@ TEST(WhiteScan, LinesSeenLookingAroundJoinAWhiteLearnedFromThePolesAlone) {
   ASSERT_EQ(run.session.steps.at(1).color, FieldColor::White);
   EXPECT_TRUE(run.session.steps.at(1).learned);
   EXPECT_GE(run.recall, 0.9);
+}
+
+// heldout-10's eight robots: start 8's global plan walks 5 m from the blue goal to the far pink beacon. Walked as
+// one open-loop leg, the gait's drift took the body into the robot beside that beacon, which the legs went on
+// measuring as steps: the belief ended 1.2 m ahead of the body and pink's look was misplaced (Table I's seed and
+// plan). Legs of at most a metre, each re-routed from the belief the filter corrected on the way, pass it.
+TEST(ShortLegs, AWalkAcrossAFieldOfRobotsIsWalkedInLegsTheFilterCorrects) {
+  const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-10.json");
+  const std::vector<LearningStep> plan = {{{-1200, 900, world::deg_to_rad(0)}, FieldColor::Yellow},
+                                          {{-2400, 300, world::deg_to_rad(-120)}, FieldColor::Blue},
+                                          {{2400, 1500, world::deg_to_rad(150)}, FieldColor::Pink}};
+  SessionOptions one_leg;
+  one_leg.max_leg_mm = 1e6;
+  const PlanRun long_legs = run_plan(scene, 8, 1019, plan, one_leg, FieldColor::Pink, true);
+  const PlanRun short_legs = run_plan(scene, 8, 1019, plan, SessionOptions{}, FieldColor::Pink, true);
+  std::cout << "one leg: " << long_legs.session.steps.back().message << "; " << long_legs.blocked_steps
+            << " blocked steps\n";
+  EXPECT_FALSE(long_legs.session.steps.back().learned);
+  EXPECT_GT(long_legs.blocked_steps, 100);
+  EXPECT_EQ(short_legs.blocked_steps, 0);
+  expect_last_step_learned(short_legs, FieldColor::Pink);
 }
 
 }  // namespace

@@ -173,6 +173,7 @@ TEST(SimulatedLearning, AWalkThatFellShortIsWalkedAgainFromTheCorrectedBelief) {
     TruePoseTracker tracker(robot, legs);
     SessionOptions options;
     options.max_corrective_walks = corrective_walks;
+    options.max_leg_mm = 1e6;  // one leg a walk: only the corrective walks start again from the belief
     std::mt19937_64 rng(5);
     const SessionResult result = run_learning_session(robot, scene.field, start, {&step, 1}, tracker, options, rng);
     const world::Pose2D looked_from = result.steps.back().believed_pose;

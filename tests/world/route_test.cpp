@@ -90,6 +90,20 @@ TEST(Router, GoesStraightWhenTheTargetIsWalledIn) {
   EXPECT_EQ(way[0], Eigen::Vector2d(0, 0));
 }
 
+TEST(ShortenedLeg, StopsTheGivenLengthAlongTheWayWithTheEndsHeading) {
+  const Pose2D from{100, -200, 2.0};
+  const Pose2D end{100 + 3000, -200 + 4000, -1.0};  // 5 m away
+  const Pose2D leg = shortened_leg(from, end, 1000);
+  EXPECT_NEAR(leg.x, 100 + 600, 1e-9);
+  EXPECT_NEAR(leg.y, -200 + 800, 1e-9);
+  EXPECT_EQ(leg.theta, end.theta);
+  const Pose2D near{600, -200, -1.0};  // 500 mm away: the leg is the end itself
+  const Pose2D kept = shortened_leg(from, near, 1000);
+  EXPECT_EQ(kept.x, near.x);
+  EXPECT_EQ(kept.y, near.y);
+  EXPECT_EQ(kept.theta, near.theta);
+}
+
 // Brute force: Dijkstra on a 16-connected 20 mm lattice whose edges are the walks `allowed` accepts.
 template <typename Allowed>
 double lattice_shortest(const Eigen::Vector2d& from, const Eigen::Vector2d& to, Allowed allowed) {
