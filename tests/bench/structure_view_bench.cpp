@@ -59,31 +59,35 @@ BENCHMARK(BM_CastEveryObjectAtEveryPixel)->Unit(benchmark::kMillisecond);
 
 // Every band's unoccluded silhouette (for the occluded share of each surface sampled): counted in the one render,
 // beside the baseline of rendering each object alone once per band (the extraction before the eighteenth session).
-void BM_SilhouettesCountedInTheRender(benchmark::State& state) {
+// `silhouettes(fixture, camera)` gives the pixels of every band's silhouette from one camera.
+template <typename Silhouettes>
+void count_silhouettes(benchmark::State& state, Silhouettes silhouettes) {
   const ViewFixture fixture;
   std::size_t next = 0;
   long pixels = 0;
-  for (auto _ : state) {
-    const learning::StructureView view =
-        learning::render_structure(fixture.scene.field, fixture.intrinsics, fixture.cameras[next++ % fixture.cameras.size()]);
-    for (const learning::Surface& part : every_band(fixture.scene.field)) pixels += view.silhouette_pixels(part);
-  }
+  for (auto _ : state) pixels += silhouettes(fixture, fixture.cameras[next++ % fixture.cameras.size()]);
   benchmark::DoNotOptimize(pixels);
+}
+
+void BM_SilhouettesCountedInTheRender(benchmark::State& state) {
+  count_silhouettes(state, [](const ViewFixture& fixture, const world::CameraPose& camera) {
+    const learning::StructureView view = learning::render_structure(fixture.scene.field, fixture.intrinsics, camera);
+    long pixels = 0;
+    for (const learning::Surface& part : every_band(fixture.scene.field)) pixels += view.silhouette_pixels(part);
+    return pixels;
+  });
 }
 BENCHMARK(BM_SilhouettesCountedInTheRender)->Unit(benchmark::kMillisecond);
 
 void BM_SilhouettesEachObjectRenderedAlone(benchmark::State& state) {
-  const ViewFixture fixture;
-  std::size_t next = 0;
-  long pixels = 0;
-  for (auto _ : state) {
-    const world::CameraPose& camera = fixture.cameras[next++ % fixture.cameras.size()];
+  count_silhouettes(state, [](const ViewFixture& fixture, const world::CameraPose& camera) {
     benchmark::DoNotOptimize(learning::render_structure(fixture.scene.field, fixture.intrinsics, camera));
+    long pixels = 0;
     for (const learning::Surface& part : every_band(fixture.scene.field))
       pixels += cv::countNonZero(
           learning::render_object(fixture.scene.field, part.object, fixture.intrinsics, camera).mask_of(part));
-  }
-  benchmark::DoNotOptimize(pixels);
+    return pixels;
+  });
 }
 BENCHMARK(BM_SilhouettesEachObjectRenderedAlone)->Unit(benchmark::kMillisecond);
 
