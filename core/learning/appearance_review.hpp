@@ -35,7 +35,8 @@ struct ReviewOptions {
   // many times, each from the side most unlike every side it was seen from (within this tolerance, the nearest):
   // turning in place to one of this many evenly spaced headings, or walking to a pose at one of these ranges from
   // such an object, where the structure predicts at least this many samples of it. Two looks were tried on
-  // heldout-9's start 9 (pink learned 3.6 m away): 24 s more of robot time, and pink's recall the same, 0.84.
+  // heldout-9's start 9 (pink learned 3.6 m away): 24 s more of robot time, and pink's recall the same, 0.84; in the
+  // eighteenth session 1.00, but through yellow's look on the path the second look changed, not pink's own.
   int closing_looks = 1;
   int closing_headings = 8;
   std::vector<double> ranges_mm = {900, 1300};
