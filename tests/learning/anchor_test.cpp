@@ -48,6 +48,17 @@ TEST(RegisterByAnchor, ABlobGrownOntoATouchingLookAlikeStretchesTheRegionUnlessT
   expect_seen_offset(register_by_anchor(mask_of({kPredicted}), observed, bounded));
 }
 
+TEST(RegisterByAnchor, ABlobFarNarrowerThanThePredictionIsSomethingElseEvenWhenThePoseBoundsTheScale) {
+  // A keeper 14 px wide and a little taller stands in the middle of a goal predicted 40 px wide: scale 0.35 on x,
+  // below min_scale (0.6). Bounded, it was aligned by its left edge, 13 px right of the goal's, and the goal
+  // learned the keeper's color.
+  const cv::Mat1b keeper = mask_of({{kPredicted.x + 13, kPredicted.y - 2, 14, 26}});
+  AnchorOptions bounded;
+  bounded.max_scale_error = 0.1;
+  EXPECT_FALSE(register_by_anchor(mask_of({kPredicted}), keeper, bounded));
+  EXPECT_FALSE(register_by_anchor(mask_of({kPredicted}), keeper, {}));
+}
+
 TEST(RegisterByAnchor, AScaleWithinTheBoundIsStillTaken) {
   // The part 5% wider than predicted (the robot 5% nearer than it believes): 42 px wide from column 49.
   AnchorOptions bounded;

@@ -23,12 +23,14 @@ std::optional<AxisAlignment> align(const Extent& predicted, const Extent& observ
   AxisAlignment alignment;
   if (low && high) {
     const double scale = (observed.high - observed.low) / (predicted.high - predicted.low);
+    // Too small a blob is not the part grown or shrunk but something else (a keeper in a goal's mouth).
+    if (scale < options.min_scale) return std::nullopt;
     if (options.max_scale_error && std::abs(scale - 1) > *options.max_scale_error) {
       const double low_shift = observed.low - predicted.low, high_shift = observed.high - predicted.high;
       alignment.offset = std::abs(low_shift) <= std::abs(high_shift) ? low_shift : high_shift;
       return alignment;
     }
-    if (scale < options.min_scale || scale > options.max_scale) return std::nullopt;
+    if (scale > options.max_scale) return std::nullopt;
     alignment.scale = scale;
     alignment.offset = observed.low - scale * predicted.low;
   } else if (low) {

@@ -13,10 +13,10 @@ struct AnchorOptions {
   int search_px = 40;
   int min_pixels = 12;
   double min_scale = 0.6, max_scale = 1.6;  // of the observed blob's size to the prediction's, else not the band
-  // When set, the pose bounds the scale to 1 ± this: a blob whose two edges on an axis imply more has grown onto
-  // something of its chroma touching it on one side (heldout-5's cardboard box behind the yellow goal), so that
-  // axis keeps the predicted size and aligns the edge nearer its prediction. Unset: a scale within
-  // [min_scale, max_scale] is taken, one beyond rejects the blob.
+  // When set, the pose bounds the scale to 1 ± this: a blob whose two edges on an axis imply more (but not less
+  // than min_scale) has grown onto something of its chroma touching it on one side (heldout-5's cardboard box
+  // behind the yellow goal), so that axis keeps the predicted size and aligns the edge nearer its prediction.
+  // Unset: a scale within [min_scale, max_scale] is taken, one beyond rejects the blob.
   std::optional<double> max_scale_error;
 };
 
