@@ -1,6 +1,7 @@
 // Table I, small and seeded: one challenging configuration, two start poses, a short training phase. The global
 // plan, executed by a learning session that localizes with what it has learned, must learn every color with
 // at least 90% recall from both starts (the paper: 100%), within the DESIGN §6 time budgets.
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -33,6 +34,32 @@ TEST(Table1Experiment, GlobalPlansSucceedFromTwoStartsOfAChallengingConfiguratio
   // DESIGN §6 asks 96%; the learned maps know no orange (the ball), so they reach 95.6-95.8% here: at least the
   // paper's learned 94.9% is asserted (docs/results-table1.md).
   for (double accuracy : result.segmentation_learned) EXPECT_GE(accuracy, 0.949);
+
+  // One run alone repeats the full run's: the second start's random plan (drawn after the first start's), its
+  // steps, where the robot stood at each look, and the map's recall.
+  options.only_starts = {1};
+  options.only_planners = {"random"};
+  const Table1Result alone = run_table1_experiment({scenario}, options);
+  ASSERT_EQ(alone.runs.size(), 1u);
+  const auto full_run = std::find_if(result.runs.begin(), result.runs.end(),
+                                     [](const Table1Run& run) { return run.planner == "random" && run.start == 1; });
+  ASSERT_NE(full_run, result.runs.end());
+  EXPECT_EQ(alone.runs[0].learned, full_run->learned);
+  EXPECT_EQ(alone.runs[0].unlearned, full_run->unlearned);
+  EXPECT_EQ(alone.runs[0].recall, full_run->recall);
+  EXPECT_EQ(alone.starts, 1);
+  EXPECT_EQ(alone.global.plans, 0);
+  EXPECT_TRUE(alone.global.search_ms.empty());
+}
+
+TEST(Table1Experiment, RejectsAStartOrPlannerItDoesNotRun) {
+  Table1Options options;
+  options.starts = 3;
+  options.only_starts = {3};
+  EXPECT_EQ(options.validation_error(), "start 3 is not one of the 3 starts");
+  options.only_starts = {2};
+  options.only_planners = {"greedy"};
+  EXPECT_EQ(options.validation_error(), "planner 'greedy' is not global, heuristic or random");
 }
 
 }  // namespace

@@ -130,6 +130,12 @@ void add_table1_experiment(CLI::App& experiment) {
       ->default_str("lines");
   command->add_flag("--uncorrected-camera{false}", arguments->options.correct_vignetting,
                     "Learn and score on the camera's raw frames (no vignetting calibration)");
+  command->add_option("--start", arguments->options.only_starts,
+                      "Execute only this start's plans (repeatable); the plans and seeds stay the full run's, so "
+                      "a run repeats exactly");
+  command->add_option("--planner", arguments->options.only_planners,
+                      "Execute only this planner's plans: global, heuristic or random (repeatable)")
+      ->check(CLI::IsMember({"global", "heuristic", "random"}));
   command->add_flag("--json", arguments->json_output, "Print JSON");
   command->callback([arguments] { run_table1(*arguments); });
 }

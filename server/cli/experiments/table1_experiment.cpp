@@ -1,7 +1,9 @@
 #include "server/cli/experiments/table1_experiment.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -28,6 +30,12 @@ std::string Table1Options::validation_error() const {
   if (eval_frames < 1 || labelled_frames < 1) return "eval_frames and labelled_frames must be >= 1";
   if (!(min_recall > 0 && min_recall <= 1)) return "min_recall must be in (0, 1]";
   if (localization_trials < 0 || localization_poses < 1) return "localization_trials must be >= 0, poses >= 1";
+  for (int start : only_starts)
+    if (start < 0 || start >= starts)
+      return "start " + std::to_string(start) + " is not one of the " + std::to_string(starts) + " starts";
+  for (const std::string& planner : only_planners)
+    if (planner != "global" && planner != "heuristic" && planner != "random")
+      return "planner '" + planner + "' is not global, heuristic or random";
   return {};
 }
 
@@ -41,6 +49,13 @@ double milliseconds_since(Clock::time_point start) {
 const std::vector<color::FieldColor> kLearnedColors = {color::FieldColor::Green, color::FieldColor::White,
                                                        color::FieldColor::Pink, color::FieldColor::Yellow,
                                                        color::FieldColor::Blue};
+
+bool selected(const std::vector<int>& only, int start) {
+  return only.empty() || std::find(only.begin(), only.end(), start) != only.end();
+}
+bool selected(const std::vector<std::string>& only, const std::string& planner) {
+  return only.empty() || std::find(only.begin(), only.end(), planner) != only.end();
+}
 
 const std::vector<std::string>& field_color_names() {
   static const std::vector<std::string> names(color::kFieldColorNames.begin(), color::kFieldColorNames.end());
@@ -156,7 +171,7 @@ Table1Result run_table1_experiment(const std::vector<scenario::Scenario>& scenar
   if (const std::string error = options.validation_error(); !error.empty())
     throw std::invalid_argument("table1: " + error);
   Table1Result result;
-  result.starts = options.starts;
+  for (int start = 0; start < options.starts; ++start) result.starts += selected(options.only_starts, start);
   for (std::size_t config = 0; config < scenarios.size(); ++config) {
     const scenario::Scenario& scene = scenarios[config];
     if (static_cast<int>(scene.start_poses.size()) < options.starts)
@@ -184,13 +199,13 @@ Table1Result run_table1_experiment(const std::vector<scenario::Scenario>& scenar
     for (int start = 0; start < options.starts; ++start) {
       const world::Pose2D start_pose = scene.start_poses[static_cast<std::size_t>(start)];
       const std::uint64_t run_seed = config_seed + 10 + static_cast<std::uint64_t>(start);
-      const auto search_start = Clock::now();
-      const planning::SearchResult searched = planning::search_plan(evaluator, start_pose);
-      result.global.search_ms.push_back(milliseconds_since(search_start));
-      const std::optional<planning::Plan> heuristic = planning::heuristic_plan(evaluator, scene.field, start_pose);
+      // Drawn for every start, so that a later start's random plan is the full run's.
       const std::optional<planning::Plan> random = planning::random_feasible_plan(evaluator, start_pose, rng);
-      auto score = [&](const std::optional<planning::Plan>& plan, PlannerScore& planner, bool is_global,
-                       const char* name) {
+      if (!selected(options.only_starts, start)) continue;
+      const auto score = [&](const std::function<std::optional<planning::Plan>()>& make_plan, PlannerScore& planner,
+                             bool is_global, const char* name) {
+        if (!selected(options.only_planners, name)) return;
+        const std::optional<planning::Plan> plan = make_plan();
         if (!plan) return;
         ++planner.plans;
         Execution execution = execute(scene, static_cast<std::size_t>(start), *plan, eval_frames, options, run_seed);
@@ -206,9 +221,17 @@ Table1Result run_table1_experiment(const std::vector<scenario::Scenario>& scenar
           first_learned_vignetting = execution.vignetting;
         }
       };
-      score(searched.plan, result.global, true, "global");
-      score(heuristic, result.heuristic, false, "heuristic");
-      score(random, result.random, false, "random");
+      score(
+          [&] {
+            const auto search_start = Clock::now();
+            const planning::SearchResult searched = planning::search_plan(evaluator, start_pose);
+            result.global.search_ms.push_back(milliseconds_since(search_start));
+            return searched.plan;
+          },
+          result.global, true, "global");
+      score([&] { return planning::heuristic_plan(evaluator, scene.field, start_pose); }, result.heuristic, false,
+            "heuristic");
+      score([&] { return random; }, result.random, false, "random");
     }
 
     // The hand-labelled baseline, and localization with both maps.

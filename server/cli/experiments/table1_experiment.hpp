@@ -32,6 +32,11 @@ struct Table1Options {
   // Each session first calibrates the camera's vignetting from the start pose's carpet (learning::calibrate_camera)
   // and learns on corrected frames; its map is scored and localizes on frames corrected the same way.
   bool correct_vignetting = true;
+  // To rerun some of a run's plans alone: only these starts (all when empty) and planners ("global",
+  // "heuristic", "random"; all when empty) are executed. The plans and seeds are the full run's, so each run
+  // repeats the full run's exactly.
+  std::vector<int> only_starts;
+  std::vector<std::string> only_planners;
 
   std::string validation_error() const;  // empty when valid
 };
@@ -55,7 +60,7 @@ struct Table1Run {
 struct Table1Result {
   std::vector<Table1Run> runs;
   std::vector<std::string> configs;
-  int starts = 0;
+  int starts = 0;  // executed per configuration
   PlannerScore global, heuristic, random;
   std::vector<double> robot_seconds_to_learn;  // of the global plans' sessions, successful or not
   std::vector<double> mem_train_ms;             // per configuration
