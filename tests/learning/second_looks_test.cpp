@@ -214,7 +214,9 @@ TEST(WhiteScan, LinesSeenLookingAroundJoinAWhiteLearnedFromThePolesAlone) {
 // heldout-10's eight robots: start 8's global plan walks 5 m from the blue goal to the far pink beacon. Walked as
 // one open-loop leg, the gait's drift took the body into the robot beside that beacon, which the legs went on
 // measuring as steps: the belief ended 1.2 m ahead of the body and pink's look was misplaced (Table I's seed and
-// plan). Legs of at most a metre, each re-routed from the belief the filter corrected on the way, pass it.
+// plan; since the yellow goal's keeper is no longer learned as yellow, the one-leg body walks into the robot for
+// longer and its session takes a pink of recall 0 from a later look). Legs of at most a metre, each re-routed
+// from the belief the filter corrected on the way, pass it.
 TEST(ShortLegs, AWalkAcrossAFieldOfRobotsIsWalkedInLegsTheFilterCorrects) {
   const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-10.json");
   const std::vector<LearningStep> plan = {{{-1200, 900, world::deg_to_rad(0)}, FieldColor::Yellow},
@@ -225,9 +227,9 @@ TEST(ShortLegs, AWalkAcrossAFieldOfRobotsIsWalkedInLegsTheFilterCorrects) {
   const PlanRun long_legs = run_plan(scene, 8, 1019, plan, one_leg, FieldColor::Pink, true);
   const PlanRun short_legs = run_plan(scene, 8, 1019, plan, SessionOptions{}, FieldColor::Pink, true);
   std::cout << "one leg: " << long_legs.session.steps.back().message << "; " << long_legs.blocked_steps
-            << " blocked steps\n";
-  EXPECT_FALSE(long_legs.session.steps.back().learned);
+            << " blocked steps; pink recall " << long_legs.recall << "\n";
   EXPECT_GT(long_legs.blocked_steps, 100);
+  EXPECT_LT(long_legs.recall, 0.9);
   EXPECT_EQ(short_legs.blocked_steps, 0);
   expect_last_step_learned(short_legs, FieldColor::Pink);
 }
