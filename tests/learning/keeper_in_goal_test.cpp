@@ -6,11 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "core/learning/known_color_tracker.hpp"
 #include "core/learning/learning_session.hpp"
 #include "robot/scenario/scenario.hpp"
 #include "robot/sim/frame_simulator.hpp"
-#include "robot/sim/simulated_robot.hpp"
+#include "tests/learning/simulated_scenes.hpp"
 #include "tests/learning/synthetic_frames.hpp"
 
 namespace autocolor::learning {
@@ -23,13 +22,8 @@ TEST(KeeperInGoal, TheGoalIsNotLearnedFromTheKeeperInItsMouth) {
   const world::Pose2D believed{1470.27, 625.56, -0.012629};
   const world::HeadAngles head{0.076161, -0.089147};
   const PoseUncertainty sigma{40, world::deg_to_rad(2)};
-  sim::SimulatedRobotOptions robot_options;
-  robot_options.start_pose_index = 4;
-  robot_options.seed = 5;
-  sim::SimulatedRobot robot(scene, robot_options);
-  std::mt19937_64 rng(3), filter_rng(4);
-  KnownColorTracker tracker(robot, scene.field, filter_rng);
-  const SessionResult scanned = run_learning_session(robot, scene.field, scene.start_poses.at(4), {}, tracker, {}, rng);
+  const SessionResult scanned = test::start_scan(scene, 4);
+  std::mt19937_64 rng(3);
   ASSERT_TRUE(scanned.colors.knows(FieldColor::Green) && scanned.colors.knows(FieldColor::White));
 
   // The body anywhere within the belief's error of it: whether the region's core lands on the keeper turns on

@@ -8,8 +8,11 @@
 #include <vector>
 
 #include "core/color/evaluation.hpp"
+#include "core/learning/known_color_tracker.hpp"
+#include "core/learning/learning_session.hpp"
 #include "robot/scenario/scenario.hpp"
 #include "robot/sim/frame_simulator.hpp"
+#include "robot/sim/simulated_robot.hpp"
 
 namespace autocolor::learning::test {
 
@@ -48,6 +51,17 @@ inline std::vector<color::LabelledFrame> ground_truth_frames(const scenario::Sce
     frames.push_back({frame.image.clone(), frame.labels.clone()});
   }
   return frames;
+}
+
+// Green and white as the start scan learns them from `start` (a seeded session with no planned step).
+inline SessionResult start_scan(const scenario::Scenario& scene, std::size_t start) {
+  sim::SimulatedRobotOptions robot_options;
+  robot_options.start_pose_index = start;
+  robot_options.seed = 5;
+  sim::SimulatedRobot robot(scene, robot_options);
+  std::mt19937_64 rng(3), filter_rng(4);
+  KnownColorTracker tracker(robot, scene.field, filter_rng);
+  return run_learning_session(robot, scene.field, scene.start_poses.at(start), {}, tracker, {}, rng);
 }
 
 }  // namespace autocolor::learning::test

@@ -7,11 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "core/learning/gaze.hpp"
-#include "core/learning/known_color_tracker.hpp"
 #include "core/learning/learning_session.hpp"
 #include "robot/scenario/scenario.hpp"
 #include "robot/sim/frame_simulator.hpp"
-#include "robot/sim/simulated_robot.hpp"
+#include "tests/learning/simulated_scenes.hpp"
 #include "tests/learning/synthetic_frames.hpp"
 
 namespace autocolor::learning {
@@ -25,13 +24,8 @@ TEST(TouchingLookAlike, TheGoalsOwnBlobKeepsThePredictedSizeAndLeavesTheBoxBehin
                                  {1802, 1492, world::deg_to_rad(-88)},
                                  {2399, 323, world::deg_to_rad(-90)},
                                  {614, 914, world::deg_to_rad(-64)}};
-  // Green and white as the start scan learns them.
-  sim::SimulatedRobotOptions robot_options;
-  robot_options.seed = 5;
-  sim::SimulatedRobot robot(scene, robot_options);
-  std::mt19937_64 rng(3), filter_rng(4);
-  KnownColorTracker tracker(robot, scene.field, filter_rng);
-  const SessionResult scanned = run_learning_session(robot, scene.field, scene.start_poses.at(0), {}, tracker, {}, rng);
+  const SessionResult scanned = test::start_scan(scene, 0);
+  std::mt19937_64 rng(3);
   ASSERT_TRUE(scanned.colors.knows(FieldColor::Green) && scanned.colors.knows(FieldColor::White));
 
   ExtractionOptions unbounded;
