@@ -41,7 +41,7 @@ TEST(KeeperInGoal, TheGoalIsNotLearnedFromTheKeeperInItsMouth) {
                                                               FieldColor::Yellow, scanned.colors.map());
         if (!result.ok()) continue;
         ++learned;
-        // A few mixed edge pixels at most (98.8% pure at worst). Registered by the keeper's blob, 8 of these
+        // A few mixed edge pixels at most (98.8% pure at worst). Registered by the keeper's blob, 7 of these
         // frames took the keeper.
         EXPECT_GE(test::purity(result.mask, frame.labels, FieldColor::Yellow), 0.97)
             << "truth (" << truth.x << ", " << truth.y << ", " << dtheta_deg << " deg off): " << result.message;
