@@ -3,6 +3,6 @@ autocolor_test(localization_test
   DEPS autocolor::localization)
 # The localize experiment, small and seeded, on the simulated robot with the baseline map.
 autocolor_test(localization_sim_test
-  SOURCES localization_sim_test.cpp
+  SOURCES localization_sim_test.cpp walking_lines_test.cpp
   DEPS autocolor::experiments)
 target_compile_definitions(localization_sim_test PRIVATE AUTOCOLOR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/robot/scenarios")
