@@ -177,26 +177,11 @@ struct AnchorSearch {
   std::optional<FieldColor> missing;
 };
 
-// The carpet's color where the structure predicts neither carpet nor a line: something green standing in front
-// (heldout-16's green bags hid half of a beacon's yellow band, which then anchored nothing). Nothing on the field
-// is green but the carpet, where other known colors may be a band's own look (its sunlit side called white).
-cv::Mat1b green_in_front(const Context& context) {
-  const auto green = context.known[color::label_of(FieldColor::Green)];
-  if (!green) return {};
-  cv::Mat1b in_front, predicted_carpet, predicted_line;
-  cv::compare(context.classified, *green, in_front, cv::CMP_EQ);
-  cv::compare(context.predicted.labels, color::label_of(FieldColor::Green), predicted_carpet, cv::CMP_EQ);
-  cv::compare(context.predicted.labels, color::label_of(FieldColor::White), predicted_line, cv::CMP_EQ);
-  in_front.setTo(0, predicted_carpet | predicted_line);
-  return in_front;
-}
-
 // Registers the predicted region by the first band of the same object whose color is known and which the
-// current map finds beside it, a part of it hidden by something green in front.
+// current map finds beside it.
 AnchorSearch anchor_region(const Context& context, const Surface& surface) {
   AnchorSearch search;
   if (surface.kind != SurfaceKind::ObjectPart || context.classified.empty()) return search;
-  const cv::Mat1b in_front = green_in_front(context);
   const world::FieldObject& object = context.field.objects.at(static_cast<std::size_t>(surface.object));
   for (std::size_t band = 0; band < object.bands.size(); ++band) {
     const FieldColor anchor_color = object.bands[band].color;
@@ -205,7 +190,7 @@ AnchorSearch anchor_region(const Context& context, const Surface& surface) {
     const cv::Mat1b predicted = context.predicted.mask_of(Surface::part(surface.object, static_cast<int>(band)));
     cv::Mat1b observed;
     cv::compare(context.classified, *label, observed, cv::CMP_EQ);
-    search.registration = internal::register_by_anchor(predicted, observed, anchor_options(context.options), in_front);
+    search.registration = internal::register_by_anchor(predicted, observed, anchor_options(context.options));
     if (search.registration) {
       search.missing.reset();
       return search;

@@ -69,32 +69,5 @@ TEST(RegisterByAnchor, AScaleWithinTheBoundIsStillTaken) {
   EXPECT_NEAR(registration->x.offset, 49 - 42.0 / 40 * 50, 1e-9);
 }
 
-TEST(RegisterByAnchor, ABlobCutBySomethingInFrontIsAlignedByTheEdgeThatShows) {
-  // Something green stands in front of the band's left 28 px (heldout-16's bags at the carpet's edge): what shows
-  // of the band is kSeen's right 12 px, a blob 0.3 of the predicted width, too small to be the band.
-  const cv::Rect shown{kSeen.x + 28, kSeen.y, 12, kSeen.height};
-  const cv::Mat1b bag = mask_of({{kSeen.x - 10, kSeen.y - 15, 38, 60}});
-  EXPECT_FALSE(register_by_anchor(mask_of({kPredicted}), mask_of({shown}), {}));
-  // Told what stands in front, the left edge is the bag's, and the band is aligned by its right edge and its rows.
-  expect_seen_offset(register_by_anchor(mask_of({kPredicted}), mask_of({shown}), {}, bag));
-  // One column of mixed pixels between the two still counts as touching (kBeyondPx).
-  const cv::Mat1b bag_apart = mask_of({{kSeen.x - 10, kSeen.y - 15, 37, 60}});
-  expect_seen_offset(register_by_anchor(mask_of({kPredicted}), mask_of({shown}), {}, bag_apart));
-}
-
-TEST(RegisterByAnchor, SomethingInFrontAlongLessThanHalfAnEdgeDoesNotCutIt) {
-  // The green thing beside the blob covers only its bottom 8 of 20 rows: the left edge is the blob's own, and a
-  // blob of 0.3 of the predicted width is something else, as without it.
-  const cv::Rect shown{kSeen.x + 28, kSeen.y, 12, kSeen.height};
-  const cv::Mat1b low_bag = mask_of({{kSeen.x - 10, kSeen.y + 12, 38, 30}});
-  EXPECT_FALSE(register_by_anchor(mask_of({kPredicted}), mask_of({shown}), {}, low_bag));
-}
-
-TEST(RegisterByAnchor, AHiddenBlobStillNeedsMinPixels) {
-  const cv::Rect sliver{kSeen.x + 37, kSeen.y, 3, 3};  // 9 px shown, min_pixels 12
-  const cv::Mat1b bag = mask_of({{kSeen.x - 10, kSeen.y - 15, 47, 60}});
-  EXPECT_FALSE(register_by_anchor(mask_of({kPredicted}), mask_of({sliver}), {}, bag));
-}
-
 }  // namespace
 }  // namespace autocolor::learning::internal

@@ -18,37 +18,6 @@ Extent extent(int begin, int length, int image_length) {
   return {static_cast<double>(begin), static_cast<double>(begin + length), begin > 0, begin + length < image_length};
 }
 
-constexpr int kBeyondPx = 3;  // how far past an edge what hides it may begin (pixels mixing the two between)
-
-// Whether `in_front` lies within kBeyondPx of an edge along most of it: `strip` spans the edge's length on one
-// axis and the kBeyondPx outside it on the other (`along_x`: the edge runs along x).
-bool hidden_beyond(const cv::Mat1b& in_front, const cv::Rect& strip, bool along_x) {
-  const cv::Rect inside = strip & cv::Rect(0, 0, in_front.cols, in_front.rows);
-  if (inside.empty()) return false;
-  cv::Mat1b covered;
-  cv::reduce(in_front(inside), covered, along_x ? 0 : 1, cv::REDUCE_MAX);
-  return 2 * cv::countNonZero(covered) > (along_x ? strip.width : strip.height);
-}
-
-// The blob's box on each axis, its edges cut where the image ends or something stands in front of it.
-struct BlobExtents {
-  Extent x, y;
-  bool hidden = false;  // an edge is cut by what stands in front
-};
-
-BlobExtents blob_extents(const cv::Rect& box, const cv::Size& image, const cv::Mat1b& in_front) {
-  BlobExtents blob{extent(box.x, box.width, image.width), extent(box.y, box.height, image.height)};
-  if (in_front.empty()) return blob;
-  const auto cut = [&](bool& is_edge, const cv::Rect& strip, bool along_x) {
-    if (is_edge && hidden_beyond(in_front, strip, along_x)) is_edge = false, blob.hidden = true;
-  };
-  cut(blob.x.low_is_edge, {box.x - kBeyondPx, box.y, kBeyondPx, box.height}, false);
-  cut(blob.x.high_is_edge, {box.x + box.width, box.y, kBeyondPx, box.height}, false);
-  cut(blob.y.low_is_edge, {box.x, box.y - kBeyondPx, box.width, kBeyondPx}, true);
-  cut(blob.y.high_is_edge, {box.x, box.y + box.height, box.width, kBeyondPx}, true);
-  return blob;
-}
-
 std::optional<AxisAlignment> align(const Extent& predicted, const Extent& observed, const AnchorOptions& options) {
   const bool low = predicted.low_is_edge && observed.low_is_edge, high = predicted.high_is_edge && observed.high_is_edge;
   AxisAlignment alignment;
@@ -74,7 +43,7 @@ std::optional<AxisAlignment> align(const Extent& predicted, const Extent& observ
 }  // namespace
 
 std::optional<Registration> register_by_anchor(const cv::Mat1b& predicted, const cv::Mat1b& observed,
-                                               const AnchorOptions& options, const cv::Mat1b& in_front) {
+                                               const AnchorOptions& options) {
   const int predicted_pixels = cv::countNonZero(predicted);
   if (predicted_pixels < options.min_pixels) return std::nullopt;
   const cv::Rect predicted_box = cv::boundingRect(predicted);
@@ -87,24 +56,26 @@ std::optional<Registration> register_by_anchor(const cv::Mat1b& predicted, const
   cv::Mat1d centroids;
   const int count = cv::connectedComponentsWithStats(observed, labels, stats, centroids, 8, CV_32S);
   int best = -1;
-  BlobExtents best_extents;
   double best_distance = std::numeric_limits<double>::infinity();
   for (int component = 1; component < count; ++component) {
     const cv::Rect box(stats(component, cv::CC_STAT_LEFT), stats(component, cv::CC_STAT_TOP),
                        stats(component, cv::CC_STAT_WIDTH), stats(component, cv::CC_STAT_HEIGHT));
-    const int area = stats(component, cv::CC_STAT_AREA);
-    const double area_ratio = static_cast<double>(area) / predicted_pixels;
-    if ((box & window).empty() || area_ratio > 1.5 * options.max_scale * options.max_scale) continue;
-    const BlobExtents extents = blob_extents(box, observed.size(), in_front);
-    // Area scales with the square of the size; of a blob partly hidden only what is in view counts.
-    if (extents.hidden ? area < options.min_pixels : area_ratio < 0.5 * options.min_scale * options.min_scale) continue;
+    const double area_ratio = static_cast<double>(stats(component, cv::CC_STAT_AREA)) / predicted_pixels;
+    // Area scales with the square of the size.
+    if ((box & window).empty() || area_ratio < 0.5 * options.min_scale * options.min_scale ||
+        area_ratio > 1.5 * options.max_scale * options.max_scale)
+      continue;
     const double distance = std::hypot(centroids(component, 0) - predicted_centre.x, centroids(component, 1) - predicted_centre.y);
-    if (distance < best_distance) best_distance = distance, best = component, best_extents = extents;
+    if (distance < best_distance) best_distance = distance, best = component;
   }
   if (best < 0) return std::nullopt;
 
-  const auto x = align(extent(predicted_box.x, predicted_box.width, predicted.cols), best_extents.x, options);
-  const auto y = align(extent(predicted_box.y, predicted_box.height, predicted.rows), best_extents.y, options);
+  const cv::Rect observed_box(stats(best, cv::CC_STAT_LEFT), stats(best, cv::CC_STAT_TOP),
+                              stats(best, cv::CC_STAT_WIDTH), stats(best, cv::CC_STAT_HEIGHT));
+  const auto x = align(extent(predicted_box.x, predicted_box.width, predicted.cols),
+                       extent(observed_box.x, observed_box.width, observed.cols), options);
+  const auto y = align(extent(predicted_box.y, predicted_box.height, predicted.rows),
+                       extent(observed_box.y, observed_box.height, observed.rows), options);
   if (!x || !y) return std::nullopt;
   return Registration{*x, *y};
 }

@@ -29,14 +29,12 @@ struct Registration {
   cv::Point2d shift(const cv::Point2d& at) const { return {x.offset + (x.scale - 1) * at.x, y.offset + (y.scale - 1) * at.y}; }
 };
 
-// `predicted`: the known band's predicted pixels (255); `observed`: pixels the current map gives its color;
-// `in_front` (255, optional): pixels of something the structure does not know standing in front of the field's
-// objects. Picks the observed blob nearest the prediction within the search window whose size is plausible and
-// aligns the boxes on the edges neither the image border, nor the prediction's clipping, nor `in_front` makes
-// unreliable (one edge when the other is cut, or when `max_scale_error` says the blob overflows). An edge that
-// `in_front` borders along most of its length is cut there, and the blob may then be as small as min_pixels.
+// `predicted`: the known band's predicted pixels (255); `observed`: pixels the current map gives its color.
+// Picks the observed blob nearest the prediction within the search window whose size is plausible and aligns
+// the boxes on the edges neither the image border nor the prediction's clipping makes unreliable (one edge when
+// the other is cut, or when `max_scale_error` says the blob overflows).
 std::optional<Registration> register_by_anchor(const cv::Mat1b& predicted, const cv::Mat1b& observed,
-                                               const AnchorOptions& options, const cv::Mat1b& in_front = {});
+                                               const AnchorOptions& options);
 
 // Moves a mask by a registration (nearest neighbour).
 cv::Mat1b apply_registration(const cv::Mat1b& mask, const Registration& registration);
