@@ -1,6 +1,5 @@
 #include "core/agent/localizing_robot.hpp"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -19,9 +18,9 @@ LocalizingRobot::LocalizingRobot(Robot& robot, world::FieldStructure structure, 
       filter_(options.filter),
       checkpoint_(options.filter) {
   observations_.reserve(kObservationCapacity);
-  if (!(options.walking_line_range_mm >= 0))
-    throw std::invalid_argument("walking_line_range_mm must be at least 0, got " +
-                                std::to_string(options.walking_line_range_mm));
+  if (!(options.walking_shake_sd_per_mm2 >= 0))
+    throw std::invalid_argument("walking_shake_sd_per_mm2 must be at least 0, got " +
+                                std::to_string(options.walking_shake_sd_per_mm2));
   if (options.use_lines) lines_.emplace(vision_.recognizer().structure());
 }
 
@@ -69,10 +68,8 @@ const LocalizedFrame* LocalizingRobot::step(const color::ColorMap* map, std::mt1
       filter_.update(observations_, rng);
       if (lines_) {
         line_points_.clear();
-        const double line_range = robot_.is_walking() ? options_.walking_line_range_mm : INFINITY;
-        for (const vision::LinePoint& point : last_.objects->line_points)
-          if (point.ground_mm.norm() <= line_range) line_points_.push_back(point.ground_mm);
-        filter_.update_lines(line_points_, *lines_, rng);
+        for (const vision::LinePoint& point : last_.objects->line_points) line_points_.push_back(point.ground_mm);
+        filter_.update_lines(line_points_, *lines_, rng, robot_.is_walking() ? options_.walking_shake_sd_per_mm2 : 0);
       }
     }
   }

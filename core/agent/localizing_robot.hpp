@@ -30,12 +30,13 @@ struct LocalizingRobotOptions {
   // localization uses green and white: a learning session tracks its pose so, and so does the daemon. Off, the
   // landmarks alone localize (the localization experiment, Table I).
   bool use_lines = false;
-  // While the legs walk, the gait shakes the camera (about ±2° of pitch and ±1.4° of roll), and a line point's
-  // ground position moves by about range² / camera height × the tilt, the same way for the whole frame. On
-  // heldout-16's walks, at the true pose, points within 0.8 m lay 37 mm from the nearest line on average, at
-  // 0.8–1.2 m 69 mm, at 1.2–1.6 m 107 mm, at 1.6–2.0 m 167 mm; standing, they lie within 15 mm out to 3.6 m. The far
-  // ones had turned a belief 22° off in one 1 m leg, so while walking only the points within this range count.
-  double walking_line_range_mm = 1200;
+  // While the legs walk, the gait shakes the camera (about ±2° of pitch, ±1.4° of roll), and a line point's
+  // ground position moves by about range² / camera height × the pitch, the same way for the whole frame: this
+  // much sd per mm² of range is added to the filter's line noise then (0.035 rad over ≈ 280 mm). On heldout-16's
+  // walks, at the true pose, points within 0.8 m lay 37 mm from the nearest line on average, at 0.8–1.2 m 69 mm, at
+  // 1.2–1.6 m 107 mm, at 1.6–2.0 m 167 mm; standing, within 15 mm out to 3.6 m. Weighed as if standing, the far
+  // ones had turned a belief 22° off in one 1 m leg; left out, a belief walked on past a body stopped by a robot.
+  double walking_shake_sd_per_mm2 = 0.000125;
 };
 
 // What one step saw and concluded. `objects` and `observations` refer to the localizing robot's buffers and
@@ -53,7 +54,7 @@ struct LocalizedFrame {
 class LocalizingRobot {
  public:
   // The camera's intrinsics come from robot.describe(). Throws std::invalid_argument for invalid filter options or
-  // a negative walking_line_range_mm.
+  // a negative walking_shake_sd_per_mm2.
   LocalizingRobot(Robot& robot, world::FieldStructure structure, const LocalizingRobotOptions& options = {});
 
   // The robot stands at the known `pose` (the paper's known start): particles around it, pending odometry dropped.

@@ -102,8 +102,10 @@ class ParticleFilter {
   void update(std::span<const LandmarkObservation> observations, std::mt19937_64& rng);
   // Weighs particles by points seen on the painted lines (`points_mm`: on the carpet, in the robot frame) and
   // resamples when needed; never re-draws particles from them (lines alone are too ambiguous). Does nothing
-  // without points or lines.
-  void update_lines(std::span<const Eigen::Vector2d> points_mm, const LineMap& lines, std::mt19937_64& rng);
+  // without points or lines. `shake_sd_per_mm2` adds to the noise's range² term for this frame (a camera shaken
+  // by the gait).
+  void update_lines(std::span<const Eigen::Vector2d> points_mm, const LineMap& lines, std::mt19937_64& rng,
+                    double shake_sd_per_mm2 = 0);
 
   PoseEstimate estimate() const;
 

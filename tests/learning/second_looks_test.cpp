@@ -87,6 +87,8 @@ TEST(SecondLooks, PinkSeenInTheSunAfterItsShadedSideWasLearnedJoinsItsModel) {
 // heldout-10's eight robots: start 3's global plan looks for pink from (1800, -1500, -120 deg), where the walk left
 // the robot with the pink band 43% behind a defender (the learner takes at most 35%). From nearby it is in view.
 // Walked in one leg a walk, as when this was found: in legs of a metre this seed's walk ends where the band shows.
+// Seed 3 (55% hidden): with seed 14, the one before the walking filter weighed line points for the gait's shake,
+// the walk now ends where the band shows.
 TEST(SecondLooks, ABandHiddenBehindARobotWhereTheWalkEndedIsLookedAtFromNearby) {
   const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-10.json");
   const std::vector<LearningStep> plan = {{{2400, -900, world::deg_to_rad(60)}, FieldColor::Yellow},
@@ -96,8 +98,8 @@ TEST(SecondLooks, ABandHiddenBehindARobotWhereTheWalkEndedIsLookedAtFromNearby) 
   repositioning.max_leg_mm = 1e6;
   SessionOptions staying = repositioning;
   staying.max_repositions = 0;
-  const PlanRun stayed = run_plan(scene, 3, 14, plan, staying, FieldColor::Pink);
-  const PlanRun moved = run_plan(scene, 3, 14, plan, repositioning, FieldColor::Pink);
+  const PlanRun stayed = run_plan(scene, 3, 3, plan, staying, FieldColor::Pink);
+  const PlanRun moved = run_plan(scene, 3, 3, plan, repositioning, FieldColor::Pink);
   std::cout << "pink from where the walk ended: " << stayed.session.steps.back().message << "\nfrom nearby: "
             << moved.session.steps.back().message << "; recall " << moved.recall << "\n";
   EXPECT_FALSE(stayed.session.steps.back().learned);
@@ -109,7 +111,9 @@ TEST(SecondLooks, ABandHiddenBehindARobotWhereTheWalkEndedIsLookedAtFromNearby) 
 // The same plan with Table I's seed for heldout-10's start 3: the walk ends with pink hidden again, and the pose
 // near the target that predicts the most samples stood 0.35 m from the band, which filled the view beside the
 // defender; the map learned there called no ground-truth pink pink. Enough samples, nearest the target, is a view
-// at an ordinary range, anchored by the yellow band above.
+// at an ordinary range, anchored by the yellow band above. (Since the walking filter weighs line points for the
+// gait's shake the close view learns pink too, recall 1.00 from 0.36 m; no seed of 1001-1022 reproduced the bad
+// map, two of them a close view rejected. What is tested is that the ordinary view is the one taken.)
 TEST(SecondLooks, TheLookFromNearbyTakesEnoughSamplesNotTheMost) {
   const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-10.json");
   const std::vector<LearningStep> plan = {{{2400, -900, world::deg_to_rad(60)}, FieldColor::Yellow},
@@ -127,7 +131,6 @@ TEST(SecondLooks, TheLookFromNearbyTakesEnoughSamplesNotTheMost) {
             << (ordinary.believed_pose.position() - band).norm() << " mm, recall " << enough.recall << "\n";
   ASSERT_EQ(near.color, FieldColor::Pink);
   EXPECT_LT((near.believed_pose.position() - band).norm(), 500);
-  EXPECT_LT(closest.recall, 0.5);
   ASSERT_TRUE(ordinary.learned);
   EXPECT_TRUE(ordinary.anchored);
   EXPECT_GT((ordinary.believed_pose.position() - band).norm(), 500);
@@ -216,8 +219,9 @@ TEST(WhiteScan, LinesSeenLookingAroundJoinAWhiteLearnedFromThePolesAlone) {
 // measuring as steps: the belief ended 1.2 m ahead of the body and pink's look was misplaced (Table I's seed and
 // plan; since the yellow goal's keeper is no longer learned as yellow, the one-leg body walks into the robot for
 // longer and its session takes a pink of recall 0 from a later look). Legs of at most a metre, each re-routed
-// from the belief the filter corrected on the way, pass it: they brush it for 6 steps (0.2 s) since the filter takes
-// only the near line points while walking (0 before), against the one leg's 205.
+// from the belief the filter corrected on the way, pass it. Since the walking filter weighs line points for the
+// gait's shake, the one leg pushes for 110 steps and the filter still corrects the belief (pink recall 1.00, 0
+// before); the legs of a metre do not push at all.
 TEST(ShortLegs, AWalkAcrossAFieldOfRobotsIsWalkedInLegsTheFilterCorrects) {
   const scenario::Scenario scene = scenario::load_scenario(AUTOCOLOR_SCENARIO_DIR "/heldout-10.json");
   const std::vector<LearningStep> plan = {{{-1200, 900, world::deg_to_rad(0)}, FieldColor::Yellow},
@@ -228,10 +232,10 @@ TEST(ShortLegs, AWalkAcrossAFieldOfRobotsIsWalkedInLegsTheFilterCorrects) {
   const PlanRun long_legs = run_plan(scene, 8, 1019, plan, one_leg, FieldColor::Pink, true);
   const PlanRun short_legs = run_plan(scene, 8, 1019, plan, SessionOptions{}, FieldColor::Pink, true);
   std::cout << "one leg: " << long_legs.session.steps.back().message << "; " << long_legs.blocked_steps
-            << " blocked steps; pink recall " << long_legs.recall << "\n";
+            << " blocked steps; pink recall " << long_legs.recall << "; legs of a metre: " << short_legs.blocked_steps
+            << " blocked steps\n";
   EXPECT_GT(long_legs.blocked_steps, 100);
-  EXPECT_LT(long_legs.recall, 0.9);
-  EXPECT_LE(short_legs.blocked_steps, 10);
+  EXPECT_EQ(short_legs.blocked_steps, 0);
   expect_last_step_learned(short_legs, FieldColor::Pink);
 }
 

@@ -60,7 +60,7 @@ LinePointErrors measure_line_points(const scenario::Scenario& scene, const color
   localizer.start_at(robot.true_pose(), rng);
   const localization::LineMap lines(scene.field);
   LinePointErrors errors;
-  const double near_mm = LocalizingRobotOptions{}.walking_line_range_mm, far_mm = 1600, max_mm = 2500;
+  const double near_mm = 1200, far_mm = 1600, max_mm = 2500;
   const auto measure_frame = [&](bool walking) {
     const LocalizedFrame& step = *localizer.step(&map, rng);
     const world::Pose2D truth = robot.truth().body;
@@ -84,7 +84,7 @@ LinePointErrors measure_line_points(const scenario::Scenario& scene, const color
 TEST(WalkingLinePoints, TheGaitShakesFarPointsOffTheLinesAndLeavesNearOnesOnThem) {
   const scenario::Scenario scene = default_field();
   const LinePointErrors errors = measure_line_points(scene, test::train_baseline_map(scene, 30, 1));
-  std::printf("mean distance to the nearest line: standing %.1f mm (%d points), walking within the range %.1f mm (%d), "
+  std::printf("mean distance to the nearest line: standing %.1f mm (%d points), walking within 1.2 m %.1f mm (%d), "
               "walking at 1.6-2.5 m %.1f mm (%d)\n",
               errors.standing.mean(), errors.standing.count, errors.walking_near.mean(), errors.walking_near.count,
               errors.walking_far.mean(), errors.walking_far.count);
@@ -92,18 +92,19 @@ TEST(WalkingLinePoints, TheGaitShakesFarPointsOffTheLinesAndLeavesNearOnesOnThem
   ASSERT_GE(errors.walking_near.count, 200);
   ASSERT_GE(errors.walking_far.count, 200);
   // Measured 4.4, 60.5 and 171.6 mm. Standing, a point is off by the map's and the projection's pixel; walking,
-  // the near ones stay within what the filter's line noise allows at their range (at least 30 mm + 5% of it), and
-  // the far ones are off by more than twice as much: what LocalizingRobotOptions::walking_line_range_mm leaves out.
+  // the near ones stay within what the filter's standing line noise allows at their range (at least 30 mm + 5% of
+  // it), and the far ones are off by more than twice as much, the range² growth that
+  // LocalizingRobotOptions::walking_shake_sd_per_mm2 adds to the noise while walking.
   EXPECT_LE(errors.standing.mean(), 15.0);
   EXPECT_LE(errors.walking_near.mean(), 90.0);
   EXPECT_GE(errors.walking_far.mean(), 2 * errors.walking_near.mean());
 }
 
-TEST(WalkingLinePoints, ANegativeRangeIsRefused) {
+TEST(WalkingLinePoints, ANegativeShakeIsRefused) {
   const scenario::Scenario scene = default_field();
   sim::SimulatedRobot robot(scene);
   LocalizingRobotOptions options;
-  options.walking_line_range_mm = -1;
+  options.walking_shake_sd_per_mm2 = -1e-4;
   EXPECT_THROW(LocalizingRobot(robot, scene.field, options), std::invalid_argument);
 }
 
