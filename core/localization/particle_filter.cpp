@@ -194,7 +194,8 @@ void ParticleFilter::update_lines(std::span<const Eigen::Vector2d> points_mm, co
   for (const Eigen::Vector2d& point : points_mm) {
     const double range = point.norm();
     if (range > noise.max_range_mm || seen++ % stride != 0) continue;
-    const double sd = noise.distance_floor_mm + noise.distance_relative * range + (noise.distance_per_mm2 + shake_sd_per_mm2) * range * range;
+    const double sd = noise.distance_floor_mm + noise.distance_relative * range +
+                      (noise.distance_per_mm2 + shake_sd_per_mm2) * range * range;
     prepared_lines_.push_back({point.x(), point.y(), 1.0 / (sd * sd)});
   }
   const double scale = std::min(1.0, noise.effective_points / static_cast<double>(prepared_lines_.size()));
