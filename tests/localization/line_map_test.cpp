@@ -1,9 +1,11 @@
 #include "core/localization/line_map.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "core/localization/particle_filter.hpp"
@@ -72,6 +74,34 @@ TEST(ParticleFilter, LinePointsBoundTheErrorOfAWalkWithoutLandmarks) {
   std::printf("mean position error: odometry only %.0f mm, with line points %.0f mm\n", odometry_only, with_lines);
   EXPECT_LT(with_lines, 100);
   EXPECT_LT(with_lines, 0.5 * odometry_only);
+}
+
+// One frame of line points from a camera the gait has shaken: all of them turned 3° about the robot, as a frame's
+// shared tilt moves them together. The filter, a cloud about the truth, is pulled towards that turn; with the
+// shake's range² noise the far points weigh less, and it is pulled less.
+double heading_pull(double shake_sd_per_mm2) {
+  const world::FieldStructure field = autocolor::test::legged_league_field();
+  const LineMap map(field);
+  const world::Pose2D truth{-600, -300, 0.4};
+  std::mt19937_64 world_rng(5), filter_rng(6);
+  std::vector<Eigen::Vector2d> points = seen_line_points(field, truth, world_rng);
+  const Eigen::Rotation2Dd shaken(world::deg_to_rad(3));
+  for (Eigen::Vector2d& point : points) point = shaken * point;
+  ParticleFilter filter;
+  filter.reset(truth, {60, 60, world::deg_to_rad(4)}, filter_rng);
+  const double before = filter.estimate().mean.theta;
+  filter.update_lines(points, map, filter_rng, shake_sd_per_mm2);
+  return filter.estimate().mean.theta - before;
+}
+
+TEST(ParticleFilter, TheShakesNoiseWeakensThePullOfAFrameTurnedAsAWhole) {
+  const double standing = heading_pull(0), shaken = heading_pull(0.000125);
+  std::printf("heading pulled by a frame turned 3 deg: %.2f deg weighed as standing, %.2f deg with the shake\n",
+              world::rad_to_deg(standing), world::rad_to_deg(shaken));
+  // Points turned +3° fit a heading 3° less. Measured -0.41° and -0.22° (a single update of a 4° cloud).
+  EXPECT_LT(standing, world::deg_to_rad(-0.25));
+  EXPECT_LT(shaken, 0);
+  EXPECT_LT(std::abs(shaken), 0.75 * std::abs(standing));
 }
 
 }  // namespace
