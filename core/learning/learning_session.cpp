@@ -26,6 +26,7 @@ std::string SessionOptions::validation_error() const {
   if (trusted_scanned_white_samples < 1) return "trusted_scanned_white_samples must be >= 1";
   if (!(turned_position_sd_mm >= 0)) return "turned_position_sd_mm must be >= 0";
   if (line_scan_headings < 0 || max_relooks < 0) return "line_scan_headings and max_relooks must be >= 0";
+  if (max_replans < 0) return "max_replans must be >= 0";
   if (max_repositions < 0 || !(reposition_reach_mm >= 0) || !(reposition_step_mm > 0) || reposition_turns_rad.empty() ||
       !(reposition_enough_samples >= static_cast<double>(extraction.min_pixels)))
     return "max_repositions and reposition_reach_mm must be >= 0, reposition_step_mm > 0, reposition_turns_rad not "
@@ -41,7 +42,7 @@ namespace {
 class Session {
  public:
   Session(agent::Robot& robot, const world::FieldStructure& field, PoseTracker& tracker, const SessionOptions& options,
-          std::mt19937_64& rng, const StepCallback& on_step)
+          std::mt19937_64& rng, const StepCallback& on_step, const Replanner& replan)
       : robot_(robot),
         field_(field),
         router_(field, options.route),
@@ -50,6 +51,7 @@ class Session {
         options_(options),
         rng_(rng),
         on_step_(on_step),
+        replan_(replan),
         result_{LearnedColors(options.fit), {}, {}, {}, 0, 0, {}} {}
 
   SessionResult run(const SessionStart& start, std::span<const LearningStep> plan) {
@@ -57,7 +59,7 @@ class Session {
     start_ = start;
     tracker_.start_at(start.pose);
     for (FieldColor color : {FieldColor::Green, FieldColor::White}) scan(color);
-    for (const LearningStep& step : plan) move_and_learn(step);
+    run_plan(plan);
     if (options_.review.enabled) review_other_objects();
     robot_.set_head(options_.walking_head);
     result_.robot_seconds = robot_.now() - started;
@@ -439,8 +441,34 @@ class Session {
     return best;
   }
 
-  void move_and_learn(const LearningStep& step) {
+  // The plan's steps in turn; after a failed step, the rest from a new plan when the replanner gives one.
+  void run_plan(std::span<const LearningStep> plan) {
+    std::vector<LearningStep> pending(plan.begin(), plan.end());
+    std::vector<LearningStep> failed;
+    int replans = 0;
+    for (std::size_t next = 0; next < pending.size();) {
+      const LearningStep step = pending[next++];
+      if (move_and_learn(step, replans) || !replan_ || replans == options_.max_replans) continue;
+      failed.push_back(step);
+      std::vector<LearningStep> again = replan_({tracker_.pose(), known_color_list(), failed});
+      if (again.empty()) continue;
+      ++replans;
+      pending = std::move(again);
+      next = 0;
+    }
+  }
+
+  std::vector<FieldColor> known_color_list() const {
+    std::vector<FieldColor> known;
+    for (std::size_t label = 0; label < color::kFieldColorCount; ++label)
+      if (result_.colors.knows(static_cast<FieldColor>(label))) known.push_back(static_cast<FieldColor>(label));
+    return known;
+  }
+
+  // Returns whether the step learned its color.
+  bool move_and_learn(const LearningStep& step, int replan) {
     StepOutcome outcome = begin(step.color);
+    outcome.replan = replan;
     outcome.target = step.target;
     const std::size_t pooled_before = white_pool_.sample_count();
     go_to(step.target);
@@ -456,6 +484,7 @@ class Session {
     outcome.uncertainty = tracker_.uncertainty();
     refit_white(pooled_before);
     finish(outcome, samples);
+    return result_.steps.back().learned;
   }
 
   agent::Robot& robot_;
@@ -466,6 +495,7 @@ class Session {
   const SessionOptions& options_;
   std::mt19937_64& rng_;
   const StepCallback& on_step_;
+  const Replanner& replan_;
   SessionResult result_;
   SessionStart start_{world::Pose2D{}};
   internal::ViewPool white_pool_;
@@ -483,10 +513,11 @@ class Session {
 
 SessionResult run_learning_session(agent::Robot& robot, const world::FieldStructure& field, const SessionStart& start,
                                    std::span<const LearningStep> plan, PoseTracker& tracker,
-                                   const SessionOptions& options, std::mt19937_64& rng, const StepCallback& on_step) {
+                                   const SessionOptions& options, std::mt19937_64& rng, const StepCallback& on_step,
+                                   const Replanner& replan) {
   if (const std::string error = options.validation_error(); !error.empty())
     throw std::invalid_argument("learning session options: " + error);
-  return Session(robot, field, tracker, options, rng, on_step).run(start, plan);
+  return Session(robot, field, tracker, options, rng, on_step, replan).run(start, plan);
 }
 
 }  // namespace autocolor::learning

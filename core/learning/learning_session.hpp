@@ -3,7 +3,7 @@
 // start pose (turning in place and scanning again when the scan finds too little white), then each planned
 // (pose, color) step through an agent::Robot: walk there from the believed pose, point the head at the color's
 // best band, take samples over a few frames, fit the color, rebuild the map; when the look gives too few, look
-// again from nearby. Later frames check the colors learned so far on their objects in view, and once the plan is
+// again from nearby, and when that fails too, plan the rest again (given a Replanner). Later frames check the colors learned so far on their objects in view, and once the plan is
 // done each is looked at on another of its objects, from another side: a view in a light the model misses joins
 // it (appearance_review.hpp). A uniform sample of all its frames gives the illumination's (r, g) histograms. Time
 // is the robot's.
@@ -59,6 +59,7 @@ struct StepOutcome {
   std::size_t samples = 0;            // pixels the model was fitted on (before subsampling)
   int frames_looked = 0, frames_accepted = 0;
   bool anchored = false;              // a known band registered the region in an accepted frame
+  int replan = 0;                     // 0: of the first plan; k: of the k-th plan made after a failed step
   std::string model;                  // "gaussian" or "histogram" when learned
   double started_s = 0, finished_s = 0;  // robot time
 };
@@ -71,6 +72,19 @@ struct ColorExtension {
   double at_s = 0;      // robot time
   world::Pose2D believed_pose;
 };
+
+// A planned step that ended without its color: the rest of the learning is planned again from where the robot
+// then stands (its believed pose after looking around), with the colors learned so far, sending it to none of the
+// failed steps' places for their colors. A plan is open loop (Algorithm 2 line 9) and its statistics are the
+// training phase's: a bag or a robot standing in front of the one band a cell sees is met only when looking.
+struct ReplanRequest {
+  world::Pose2D believed;
+  std::vector<FieldColor> known;     // learned so far, the scanned colors included
+  std::vector<LearningStep> failed;  // every planned step that failed so far, the latest last
+};
+// The steps that learn the colors still unknown; none when no plan is likely enough to succeed (the session then
+// goes on with the steps it had).
+using Replanner = std::function<std::vector<LearningStep>(const ReplanRequest&)>;
 
 struct SessionOptions {
   std::vector<double> scan_pans_rad = {-1.2, -0.8, -0.4, 0.0, 0.4, 0.8, 1.2};
@@ -110,6 +124,7 @@ struct SessionOptions {
   double reposition_enough_samples = 1000;
   std::vector<double> reposition_turns_rad = {-0.3, 0.0, 0.3};
   int max_repositions = 1;
+  int max_replans = 2;  // plans again after a failed step at most this many times (when given a Replanner)
   // Each planned pose's frames also add white (lines, poles) to the scanned white samples, and white is refitted
   // on them all, when the extraction needed at most this margin (the pose was known well there).
   int max_pooled_white_margin_px = 4;
@@ -150,11 +165,12 @@ struct SessionResult {
 using StepCallback = std::function<void(const StepOutcome&)>;
 
 // The robot must stand at `start.pose` (the tracker starts there); frames come through the tracker, commands go to
-// `robot` (the one the tracker takes its frames from). Throws std::runtime_error when the robot's camera ends
-// mid-session, std::invalid_argument for invalid options. Randomness only from `rng`.
+// `robot` (the one the tracker takes its frames from). Without `replan` the plan runs open loop, as the paper's.
+// Throws std::runtime_error when the robot's camera ends mid-session, std::invalid_argument for invalid options.
+// Randomness only from `rng`.
 SessionResult run_learning_session(agent::Robot& robot, const world::FieldStructure& field, const SessionStart& start,
                                    std::span<const LearningStep> plan, PoseTracker& tracker,
                                    const SessionOptions& options, std::mt19937_64& rng,
-                                   const StepCallback& on_step = {});
+                                   const StepCallback& on_step = {}, const Replanner& replan = {});
 
 }  // namespace autocolor::learning

@@ -20,11 +20,13 @@ world::Pose2D facing_pose(const world::FieldObject& object, double standoff_mm) 
 }  // namespace
 
 std::optional<Plan> heuristic_plan(const PathEvaluator& evaluator, const world::FieldStructure& field,
-                                   const world::Pose2D& start, const HeuristicOptions& options) {
+                                   const PlanStart& start, const HeuristicOptions& options) {
   std::vector<std::pair<world::Pose2D, FieldColor>> steps;
-  ColorSet known = kKnownBeforeMoving;
-  world::Pose2D here = start;
+  ColorSet known = start.known;
+  world::Pose2D here = start.pose;
+  const PoseGrid& grid = evaluator.feasibility().grid();
   for (FieldColor color : options.order) {
+    if (known.contains(color)) continue;
     std::optional<world::Pose2D> chosen;
     double nearest = std::numeric_limits<double>::infinity();
     for (const world::FieldObject& object : field.objects) {
@@ -32,6 +34,7 @@ std::optional<Plan> heuristic_plan(const PathEvaluator& evaluator, const world::
         if (object.bands[static_cast<std::size_t>(band)].color != color || !band_offers_color(object, band, known))
           continue;
         const world::Pose2D pose = facing_pose(object, options.standoff_mm);
+        if (!start.allows(grid.cell_of(pose), color, grid)) continue;
         const double distance = std::hypot(pose.x - here.x, pose.y - here.y);
         if (distance < nearest) {
           nearest = distance;
@@ -47,19 +50,25 @@ std::optional<Plan> heuristic_plan(const PathEvaluator& evaluator, const world::
   return evaluator.evaluate(start, steps);
 }
 
-std::optional<Plan> random_feasible_plan(const PathEvaluator& evaluator, const world::Pose2D& start,
+std::optional<Plan> random_feasible_plan(const PathEvaluator& evaluator, const PlanStart& start,
                                          std::mt19937_64& rng) {
-  std::vector<FieldColor> remaining(kPlannedColors.begin(), kPlannedColors.end());
+  std::vector<FieldColor> remaining = start.unknown_planned();
   std::vector<std::pair<world::Pose2D, FieldColor>> steps;
-  ColorSet known = kKnownBeforeMoving;
+  ColorSet known = start.known;
   const FeasibilityModel& feasibility = evaluator.feasibility();
+  const auto allowed_cells = [&](FieldColor color) {
+    std::vector<int> cells;
+    for (int cell : feasibility.feasible_cells(color, known))
+      if (start.allows(cell, color, feasibility.grid())) cells.push_back(cell);
+    return cells;
+  };
   while (!remaining.empty()) {
     std::vector<FieldColor> learnable;
     for (FieldColor color : remaining)
-      if (!feasibility.feasible_cells(color, known).empty()) learnable.push_back(color);
+      if (!allowed_cells(color).empty()) learnable.push_back(color);
     if (learnable.empty()) return std::nullopt;
     const FieldColor color = learnable[std::uniform_int_distribution<std::size_t>(0, learnable.size() - 1)(rng)];
-    const std::vector<int>& cells = feasibility.feasible_cells(color, known);
+    const std::vector<int> cells = allowed_cells(color);
     const int cell = cells[std::uniform_int_distribution<std::size_t>(0, cells.size() - 1)(rng)];
     steps.emplace_back(feasibility.grid().centre(cell), color);
     known = known.with(color);

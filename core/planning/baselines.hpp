@@ -22,12 +22,13 @@ struct HeuristicOptions {
   double standoff_mm = 1200;
 };
 
+// Both plan the colors `start` does not know, on the cells it allows (a replan's start excludes the failed steps'
+// cells for their colors: the heuristic then faces the nearest other object offering the color).
 // Nothing when some color of the order has no object offering it.
 std::optional<Plan> heuristic_plan(const PathEvaluator& evaluator, const world::FieldStructure& field,
-                                   const world::Pose2D& start, const HeuristicOptions& options = {});
+                                   const PlanStart& start, const HeuristicOptions& options = {});
 
 // Nothing when at some step no remaining color has a feasible cell.
-std::optional<Plan> random_feasible_plan(const PathEvaluator& evaluator, const world::Pose2D& start,
-                                         std::mt19937_64& rng);
+std::optional<Plan> random_feasible_plan(const PathEvaluator& evaluator, const PlanStart& start, std::mt19937_64& rng);
 
 }  // namespace autocolor::planning

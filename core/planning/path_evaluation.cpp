@@ -11,6 +11,19 @@ std::string PathOptions::validation_error() const {
   return {};
 }
 
+bool PlanStart::allows(int cell, FieldColor color, const PoseGrid& grid) const {
+  return std::none_of(failed.begin(), failed.end(), [&](const std::pair<world::Pose2D, FieldColor>& tried) {
+    return tried.second == color && grid.cell_of(tried.first) == cell;
+  });
+}
+
+std::vector<FieldColor> PlanStart::unknown_planned() const {
+  std::vector<FieldColor> unknown;
+  for (FieldColor color : kPlannedColors)
+    if (!known.contains(color)) unknown.push_back(color);
+  return unknown;
+}
+
 PathEvaluator::PathEvaluator(const FeasibilityModel& feasibility, const MotionErrorModel& motion_error,
                              const PathOptions& options)
     : feasibility_(feasibility), motion_error_(motion_error), options_(options) {}
@@ -58,10 +71,9 @@ PathState PathEvaluator::step(const PathState& from, const world::Pose2D& target
   return next;
 }
 
-Plan PathEvaluator::evaluate(const world::Pose2D& start_pose,
-                             const std::vector<std::pair<world::Pose2D, FieldColor>>& steps) const {
+Plan PathEvaluator::evaluate(const PlanStart& from, const std::vector<std::pair<world::Pose2D, FieldColor>>& steps) const {
   Plan plan;
-  PathState state = start(start_pose);
+  PathState state = start(from);
   for (const auto& [target, color] : steps) {
     PlanStep planned;
     state = step(state, target, color, &planned.success_probability);

@@ -16,6 +16,7 @@
 #include <array>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/planning/color_set.hpp"
@@ -46,6 +47,26 @@ struct Plan {
   double cost = 0;                 // of the final accumulated error
 };
 
+// Where a plan begins: the start pose, nothing planned learned yet; or, to replan after a step failed, the pose
+// the robot then believes it stands at, the colors it has learned and the steps tried and failed so far. A plan
+// from it orders the planned colors not known, from zero error (the robot has just looked around), and sends the
+// robot to no failed step's cell for that step's color: the FM's statistics cannot know that a bag or a robot
+// hides that color's bands from there today.
+struct PlanStart {
+  PlanStart(const world::Pose2D& start) : pose(start) {}  // NOLINT(google-explicit-constructor): the first plan
+  PlanStart(const world::Pose2D& believed, ColorSet learned, std::vector<std::pair<world::Pose2D, FieldColor>> tried)
+      : pose(believed), known(learned), failed(std::move(tried)) {}
+
+  // Whether a plan may learn `color` in `cell`.
+  bool allows(int cell, FieldColor color, const PoseGrid& grid) const;
+  // The planned colors still to learn, in kPlannedColors' order.
+  std::vector<FieldColor> unknown_planned() const;
+
+  world::Pose2D pose;
+  ColorSet known = kKnownBeforeMoving;
+  std::vector<std::pair<world::Pose2D, FieldColor>> failed;  // (target, color)
+};
+
 // What is known and expected after some steps of a path.
 struct PathState {
   world::Pose2D believed;  // where the robot believes it stands: the last target, or the start
@@ -60,7 +81,7 @@ class PathEvaluator {
   PathEvaluator(const FeasibilityModel& feasibility, const MotionErrorModel& motion_error, const PathOptions& options);
 
   // Not thread-safe: the evaluation keeps the routes it has walked.
-  PathState start(const world::Pose2D& start_pose) const { return {start_pose, {}, 1.0, kKnownBeforeMoving}; }
+  PathState start(const PlanStart& from) const { return {from.pose, {}, 1.0, from.known}; }
   // The state after moving from `from` to `target` and learning `color` there; `step_probability` receives the
   // step's own success probability when not null.
   PathState step(const PathState& from, const world::Pose2D& target, FieldColor color,
@@ -70,7 +91,7 @@ class PathEvaluator {
   const FeasibilityModel& feasibility() const { return feasibility_; }
 
   // Evaluates a whole path of (target, color) steps from the start.
-  Plan evaluate(const world::Pose2D& start_pose, const std::vector<std::pair<world::Pose2D, FieldColor>>& steps) const;
+  Plan evaluate(const PlanStart& from, const std::vector<std::pair<world::Pose2D, FieldColor>>& steps) const;
 
  private:
   // The router's waypoints from `from` to `to`, kept by the two positions to the millimetre.

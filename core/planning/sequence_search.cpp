@@ -1,8 +1,9 @@
 #include "core/planning/sequence_search.hpp"
 
 #include <algorithm>
-#include <array>
+#include <vector>
 #include <cmath>
+#include <stdexcept>
 #include <tuple>
 
 namespace autocolor::planning {
@@ -10,24 +11,25 @@ namespace autocolor::planning {
 namespace {
 
 constexpr int kDepth = static_cast<int>(kPlannedColors.size());
-using Order = std::array<FieldColor, kDepth>;
+using Order = std::vector<FieldColor>;
+using Cells = std::vector<int>;
 
-// The color orders in lexicographic order of kPlannedColors' indices.
-std::vector<Order> color_orders() {
-  std::array<int, kDepth> indices{};
-  for (int i = 0; i < kDepth; ++i) indices[static_cast<std::size_t>(i)] = i;
+// The orders of `colors` (given in kPlannedColors' order) in lexicographic order of their indices.
+std::vector<Order> color_orders(Order colors) {
   std::vector<Order> orders;
   do {
-    Order order{};
-    for (int i = 0; i < kDepth; ++i) order[static_cast<std::size_t>(i)] = kPlannedColors[static_cast<std::size_t>(indices[static_cast<std::size_t>(i)])];
-    orders.push_back(order);
-  } while (std::next_permutation(indices.begin(), indices.end()));
+    orders.push_back(colors);
+  } while (std::next_permutation(colors.begin(), colors.end(), [](FieldColor a, FieldColor b) {
+    return planned_index(a) < planned_index(b);
+  }));
   return orders;
 }
 
-double candidate_count(int cells) {
+std::vector<Order> all_color_orders() { return color_orders(Order(kPlannedColors.begin(), kPlannedColors.end())); }
+
+double candidate_count(int cells, int depth) {
   double count = 1;
-  for (int i = 1; i <= kDepth; ++i) count *= cells * i;
+  for (int i = 1; i <= depth; ++i) count *= cells * i;
   return count;
 }
 
@@ -36,20 +38,19 @@ struct Best {
   bool found = false;
   double cost = INFINITY;
   int order = 0;
-  std::array<int, kDepth> cells{};
+  Cells cells;
   double probability = 0;
 
-  bool beaten_by(double candidate_cost, int candidate_order, const std::array<int, kDepth>& candidate_cells) const {
+  bool beaten_by(double candidate_cost, int candidate_order, const Cells& candidate_cells) const {
     if (!found) return true;
     return std::tie(candidate_cost, candidate_order, candidate_cells) < std::tie(cost, order, cells);
   }
 };
 
-Plan plan_of(const PathEvaluator& evaluator, const world::Pose2D& start, const Order& order,
-             const std::array<int, kDepth>& cells) {
+Plan plan_of(const PathEvaluator& evaluator, const PlanStart& start, const Order& order, const Cells& cells) {
   std::vector<std::pair<world::Pose2D, FieldColor>> steps;
-  for (int i = 0; i < kDepth; ++i)
-    steps.emplace_back(evaluator.feasibility().grid().centre(cells[static_cast<std::size_t>(i)]), order[static_cast<std::size_t>(i)]);
+  for (std::size_t i = 0; i < order.size(); ++i)
+    steps.emplace_back(evaluator.feasibility().grid().centre(cells[i]), order[i]);
   return evaluator.evaluate(start, steps);
 }
 
@@ -57,10 +58,12 @@ class BranchAndBound {
  public:
   BranchAndBound(const PathEvaluator& evaluator, SearchStats& stats) : evaluator_(evaluator), stats_(stats) {}
 
-  void run(const world::Pose2D& start, const std::vector<Order>& orders) {
+  void run(const PlanStart& start, const std::vector<Order>& orders) {
+    start_ = &start;
     for (int o = 0; o < static_cast<int>(orders.size()); ++o) {
       order_index_ = o;
       order_ = orders[static_cast<std::size_t>(o)];
+      cells_.assign(order_.size(), -1);
       expand(evaluator_.start(start), 0);
     }
   }
@@ -80,6 +83,7 @@ class BranchAndBound {
     const PoseGrid& grid = feasibility.grid();
     std::vector<Child> children;
     for (int cell : feasibility.feasible_cells(color, state.known)) {
+      if (!start_->allows(cell, color, grid)) continue;
       // The step's probability never exceeds the FM's value at the target cell.
       if (state.probability * feasibility.probability(cell, color, state.known) < threshold) continue;
       ++stats_.steps_evaluated;
@@ -93,7 +97,7 @@ class BranchAndBound {
     for (const Child& child : children) {
       if (child.cost > best_.cost) break;  // sorted: the rest cost more too
       cells_[static_cast<std::size_t>(depth)] = child.cell;
-      if (depth + 1 == kDepth) {
+      if (depth + 1 == static_cast<int>(order_.size())) {
         ++stats_.paths_completed;
         if (best_.beaten_by(child.cost, order_index_, cells_))
           best_ = {true, child.cost, order_index_, cells_, child.state.probability};
@@ -105,13 +109,14 @@ class BranchAndBound {
 
   const PathEvaluator& evaluator_;
   SearchStats& stats_;
+  const PlanStart* start_ = nullptr;
   Best best_;
   int order_index_ = 0;
-  Order order_{};
-  std::array<int, kDepth> cells_{};
+  Order order_;
+  Cells cells_;
 };
 
-SearchResult result_of(const PathEvaluator& evaluator, const world::Pose2D& start, const std::vector<Order>& orders,
+SearchResult result_of(const PathEvaluator& evaluator, const PlanStart& start, const std::vector<Order>& orders,
                        const Best& best, const SearchStats& stats) {
   SearchResult result;
   result.stats = stats;
@@ -121,23 +126,29 @@ SearchResult result_of(const PathEvaluator& evaluator, const world::Pose2D& star
 
 }  // namespace
 
-SearchResult search_plan(const PathEvaluator& evaluator, const world::Pose2D& start) {
-  const std::vector<Order> orders = color_orders();
+SearchResult search_plan(const PathEvaluator& evaluator, const PlanStart& start) {
+  const Order unknown = start.unknown_planned();
+  if (unknown.empty()) throw std::invalid_argument("search_plan: every planned color is known already");
+  const std::vector<Order> orders = color_orders(unknown);
   SearchStats stats;
-  stats.candidate_paths = candidate_count(evaluator.feasibility().grid().size());
+  stats.candidate_paths = candidate_count(evaluator.feasibility().grid().size(), static_cast<int>(unknown.size()));
   BranchAndBound search(evaluator, stats);
   search.run(start, orders);
   return result_of(evaluator, start, orders, search.best(), stats);
 }
 
+SearchResult search_plan(const PathEvaluator& evaluator, const world::Pose2D& start) {
+  return search_plan(evaluator, PlanStart(start));
+}
+
 SearchResult exhaustive_search(const PathEvaluator& evaluator, const world::Pose2D& start) {
   static_assert(kDepth == 3, "the exhaustive oracle spells out three nested steps");
-  const std::vector<Order> orders = color_orders();
+  const std::vector<Order> orders = all_color_orders();
   const int cells = evaluator.feasibility().grid().size();
   const PoseGrid& grid = evaluator.feasibility().grid();
   const double threshold = evaluator.options().min_success_probability;
   SearchStats stats;
-  stats.candidate_paths = candidate_count(cells);
+  stats.candidate_paths = candidate_count(cells, kDepth);
   Best best;
   for (int o = 0; o < static_cast<int>(orders.size()); ++o) {
     const Order& order = orders[static_cast<std::size_t>(o)];

@@ -28,6 +28,9 @@ struct SearchResult {
 };
 
 SearchResult search_plan(const PathEvaluator& evaluator, const world::Pose2D& start);
+// From a replan's start: the planned colors not yet known, in each of their orders, on the cells it allows.
+// Throws std::invalid_argument when every planned color is known.
+SearchResult search_plan(const PathEvaluator& evaluator, const PlanStart& start);
 
 // Every path over every cell (feasible or not) in every order: the oracle for search_plan on small grids.
 SearchResult exhaustive_search(const PathEvaluator& evaluator, const world::Pose2D& start);

@@ -7,5 +7,6 @@ autocolor_test(learning_test
 # Against the simulated ERS-7 on the shipped default scenario.
 autocolor_test(learning_sim_test
   SOURCES simulated_learning_test.cpp touching_look_alike_test.cpp keeper_in_goal_test.cpp second_looks_test.cpp
+    replanning_test.cpp
   DEPS autocolor::learning autocolor::sim autocolor::scenario)
 target_compile_definitions(learning_sim_test PRIVATE AUTOCOLOR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/robot/scenarios")

@@ -1,6 +1,7 @@
 autocolor_test(planning_test
   SOURCES pose_grid_test.cpp learnability_test.cpp cell_smoothing_test.cpp motion_error_model_test.cpp
-          feasibility_model_test.cpp sequence_search_test.cpp occlusion_test.cpp path_evaluation_test.cpp
+          feasibility_model_test.cpp sequence_search_test.cpp replan_search_test.cpp occlusion_test.cpp
+          path_evaluation_test.cpp
   DEPS autocolor::planning autocolor::learning)
 
 # Table I on the simulated robot: one challenging configuration, two starts (about 75 s on the loaded 2-core machine).

@@ -55,7 +55,7 @@ json runs_json(const std::vector<experiments::Table1Run>& runs) {
     json recall = json::object();
     for (const auto& [name, value] : run.recall) recall[name] = value;
     list.push_back({{"config", run.config}, {"start", run.start}, {"planner", run.planner}, {"success", run.success},
-                    {"recall", recall}, {"learned", run.learned}, {"unlearned", run.unlearned},
+                    {"recall", recall}, {"learned", run.learned}, {"unlearned", run.unlearned}, {"replans", run.replans},
                     {"extended", run.extended},
                     {"camera", run.camera}});
   }
@@ -130,6 +130,8 @@ void add_table1_experiment(CLI::App& experiment) {
       ->default_str("lines");
   command->add_flag("--uncorrected-camera{false}", arguments->options.correct_vignetting,
                     "Learn and score on the camera's raw frames (no vignetting calibration)");
+  command->add_flag("--open-loop{false}", arguments->options.replan_failed_steps,
+                    "Run each plan open loop, as the paper: no new plan after a failed step");
   command->add_option("--start", arguments->options.only_starts,
                       "Execute only this start's plans (repeatable); the plans and seeds stay the full run's, so "
                       "a run repeats exactly");

@@ -96,9 +96,29 @@ std::vector<color::LabelledFrame> corrected_frames(const std::vector<color::Labe
   return corrected;
 }
 
+using MakePlan = std::function<std::optional<planning::Plan>(const planning::PlanStart&)>;
+
+std::vector<learning::LearningStep> learning_steps(const planning::Plan& plan) {
+  std::vector<learning::LearningStep> steps;
+  for (const planning::PlanStep& step : plan.steps) steps.push_back({step.target, step.color});
+  return steps;
+}
+
+// A failed step's replan by the planner that made the plan.
+learning::Replanner replanner_of(const MakePlan& make_plan) {
+  return [make_plan](const learning::ReplanRequest& request) {
+    planning::ColorSet known;
+    for (color::FieldColor c : request.known) known = known.with(c);
+    std::vector<std::pair<world::Pose2D, color::FieldColor>> failed;
+    for (const learning::LearningStep& step : request.failed) failed.emplace_back(step.target, step.color);
+    const std::optional<planning::Plan> plan = make_plan(planning::PlanStart(request.believed, known, failed));
+    return plan ? learning_steps(*plan) : std::vector<learning::LearningStep>{};
+  };
+}
+
 Execution execute(const scenario::Scenario& scenario, std::size_t start, const planning::Plan& plan,
-                  const std::vector<color::LabelledFrame>& eval_frames, const Table1Options& options,
-                  std::uint64_t seed) {
+                  const MakePlan& replan, const std::vector<color::LabelledFrame>& eval_frames,
+                  const Table1Options& options, std::uint64_t seed) {
   sim::SimulatedRobotOptions robot_options;
   robot_options.start_pose_index = start;
   robot_options.seed = seed;
@@ -113,8 +133,7 @@ Execution execute(const scenario::Scenario& scenario, std::size_t start, const p
       options.tracker == SessionTracker::LinesAndLandmarks ? static_cast<learning::PoseTracker&>(lines_and_landmarks)
       : options.tracker == SessionTracker::Landmarks       ? static_cast<learning::PoseTracker&>(landmarks)
                                                            : dead_reckoning;
-  std::vector<learning::LearningStep> steps;
-  for (const planning::PlanStep& step : plan.steps) steps.push_back({step.target, step.color});
+  const std::vector<learning::LearningStep> steps = learning_steps(plan);
   std::mt19937_64 rng(seed);
   // How far the believed pose was from the truth when each step looked (the robot stands still meanwhile).
   std::vector<std::string> pose_errors;
@@ -140,10 +159,12 @@ Execution execute(const scenario::Scenario& scenario, std::size_t start, const p
     if (calibration.estimate.ok) execution.vignetting = calibration.estimate.vignetting;
   }
   execution.session = learning::run_learning_session(robot, scenario.field, scenario.start_poses.at(start), steps,
-                                                     tracker, {}, rng, record_pose_error);
+                                                     tracker, {}, rng, record_pose_error,
+                                                     options.replan_failed_steps ? replanner_of(replan) : nullptr);
   execution.robot_seconds = robot.now() - started_s;
   for (std::size_t i = 0; i < execution.session.steps.size(); ++i) {
     const learning::StepOutcome& step = execution.session.steps[i];
+    execution.run.replans = std::max(execution.run.replans, step.replan);
     (step.learned ? execution.run.learned : execution.run.unlearned)
         .push_back(std::string(color::name_of(step.color)) + ": " + step.message +
                    (step.learned ? " -> " + step.model + " model" : "") + " [pose error " + pose_errors.at(i) + "]");
@@ -202,13 +223,16 @@ Table1Result run_table1_experiment(const std::vector<scenario::Scenario>& scenar
       // Drawn for every start, so that a later start's random plan is the full run's.
       const std::optional<planning::Plan> random = planning::random_feasible_plan(evaluator, start_pose, rng);
       if (!selected(options.only_starts, start)) continue;
-      const auto score = [&](const std::function<std::optional<planning::Plan>()>& make_plan, PlannerScore& planner,
-                             bool is_global, const char* name) {
+      // Random replans draw from their own generator, so that the starts' first random plans stay the full run's.
+      std::mt19937_64 random_replans(run_seed + 11);
+      const auto score = [&](const std::function<std::optional<planning::Plan>()>& make_plan, const MakePlan& replan,
+                             PlannerScore& planner, bool is_global, const char* name) {
         if (!selected(options.only_planners, name)) return;
         const std::optional<planning::Plan> plan = make_plan();
         if (!plan) return;
         ++planner.plans;
-        Execution execution = execute(scene, static_cast<std::size_t>(start), *plan, eval_frames, options, run_seed);
+        Execution execution =
+            execute(scene, static_cast<std::size_t>(start), *plan, replan, eval_frames, options, run_seed);
         planner.successes += execution.success;
         execution.run.config = scene.name;
         execution.run.planner = name;
@@ -221,17 +245,24 @@ Table1Result run_table1_experiment(const std::vector<scenario::Scenario>& scenar
           first_learned_vignetting = execution.vignetting;
         }
       };
+      const MakePlan global = [&](const planning::PlanStart& from) { return planning::search_plan(evaluator, from).plan; };
+      const MakePlan heuristic = [&](const planning::PlanStart& from) {
+        return planning::heuristic_plan(evaluator, scene.field, from);
+      };
       score(
           [&] {
             const auto search_start = Clock::now();
-            const planning::SearchResult searched = planning::search_plan(evaluator, start_pose);
+            std::optional<planning::Plan> plan = global(start_pose);
             result.global.search_ms.push_back(milliseconds_since(search_start));
-            return searched.plan;
+            return plan;
           },
-          result.global, true, "global");
-      score([&] { return planning::heuristic_plan(evaluator, scene.field, start_pose); }, result.heuristic, false,
-            "heuristic");
-      score([&] { return random; }, result.random, false, "random");
+          global, result.global, true, "global");
+      score([&] { return heuristic(start_pose); }, heuristic, result.heuristic, false, "heuristic");
+      score([&] { return random; },
+            [&](const planning::PlanStart& from) {
+              return planning::random_feasible_plan(evaluator, from, random_replans);
+            },
+            result.random, false, "random");
     }
 
     // The hand-labelled baseline, and localization with both maps.

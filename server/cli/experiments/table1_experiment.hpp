@@ -2,7 +2,8 @@
 // The paper's Table I on the simulated robot: per configuration, the planner's training phase (MEM and FM),
 // then from each start pose the global plan, the heuristic one of [7] and a random feasible one, each executed
 // by a learning session (core/learning) that tracks its pose with the lines and landmarks of the colors known
-// so far (or, to compare, landmarks only or dead reckoning); a plan succeeds when every color is learned and
+// so far (or, to compare, landmarks only or dead reckoning) and, after a failed step, plans the rest again with
+// the same planner; a plan succeeds when every color is learned and
 // the map reaches `min_recall` on each color's object pixels over `eval_frames` ground-truth frames. The first
 // successful global map of each configuration is then measured for localization (the localize experiment) and
 // compared with a map trained on `labelled_frames` ground-truth frames (the hand-labelled baseline).
@@ -32,6 +33,9 @@ struct Table1Options {
   // Each session first calibrates the camera's vignetting from the start pose's carpet (learning::calibrate_camera)
   // and learns on corrected frames; its map is scored and localizes on frames corrected the same way.
   bool correct_vignetting = true;
+  // A step that fails has the rest planned again by its own planner from where the robot then stands
+  // (learning::Replanner); false runs each plan open loop, as the paper does.
+  bool replan_failed_steps = true;
   // To rerun some of a run's plans alone: only these starts (all when empty) and planners ("global",
   // "heuristic", "random"; all when empty) are executed. The plans and seeds are the full run's, so each run
   // repeats the full run's exactly.
@@ -52,6 +56,7 @@ struct Table1Run {
   int start = 0;
   bool success = false;
   std::vector<std::string> learned, unlearned;  // "color: last message" of every step learned / not learned
+  int replans = 0;                              // plans made after a failed step
   std::vector<std::string> extended;  // "color: message" of every later view that refitted a learned color
   std::string camera;                           // the camera calibration's message (empty when not calibrated)
   std::vector<std::pair<std::string, double>> recall;  // per target color present in the evaluation frames
