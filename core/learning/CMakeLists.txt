@@ -11,6 +11,7 @@ autocolor_library(learning
     localizing_tracker.cpp
     known_color_tracker.cpp
     structure_plan.cpp
+    planned_steps.cpp
     camera_calibration.cpp
     internal/ray_cast.cpp
     internal/known_colors.cpp
@@ -18,6 +19,7 @@ autocolor_library(learning
     internal/sample_spread.cpp
     internal/view_registration.cpp
     internal/chroma_blob.cpp
-  PUBLIC autocolor::world autocolor::color autocolor::illumination autocolor::agent autocolor::opencv Eigen3::Eigen)
+  PUBLIC autocolor::world autocolor::color autocolor::illumination autocolor::agent autocolor::planning
+         autocolor::opencv Eigen3::Eigen)
 # The trackers' SelfAdjointEigenSolver instantiates Eigen's AVX-512 kernels.
 autocolor_quiet_gcc12_intrinsics(autocolor_learning)

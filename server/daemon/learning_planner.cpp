@@ -5,7 +5,9 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
+#include "core/learning/planned_steps.hpp"
 #include "core/learning/structure_plan.hpp"
 #include "core/planning/path_evaluation.hpp"
 #include "core/planning/pose_grid.hpp"
@@ -80,25 +82,31 @@ LearningPlanner::LearningPlanner(const world::FieldStructure& field, std::option
 
 LearningPlanner::~LearningPlanner() = default;
 
-LearningPlan LearningPlanner::plan(const world::Pose2D& start) const {
+std::optional<LearningPlan> LearningPlanner::search(const planning::PlanStart& start) const {
+  if (!evaluator_) return std::nullopt;
+  const planning::SearchResult searched = planning::search_plan(evaluator_->evaluator, start);
+  if (!searched.plan) return std::nullopt;
   LearningPlan plan;
-  if (evaluator_) {
-    const planning::SearchResult searched = planning::search_plan(evaluator_->evaluator, start);
-    if (searched.plan) {
-      for (const planning::PlanStep& step : searched.plan->steps) plan.steps.push_back({step.target, step.color});
-      plan.success_probability = searched.plan->success_probability;
-      char text[160];
-      std::snprintf(text, sizeof text, "global planner (success probability %.2f, %zu paths evaluated fully)",
-                    searched.plan->success_probability, searched.stats.paths_completed);
-      plan.method = text;
-      return plan;
-    }
-    plan.method = "structure-derived plan (the global planner found no path likely enough to succeed)";
-  } else {
-    plan.method = "structure-derived plan (no trained planner models: run `autocolor plan train --db`)";
-  }
+  plan.steps = learning::learning_steps(*searched.plan);
+  plan.success_probability = searched.plan->success_probability;
+  char text[160];
+  std::snprintf(text, sizeof text, "global planner (success probability %.2f, %zu paths evaluated fully)",
+                searched.plan->success_probability, searched.stats.paths_completed);
+  plan.method = text;
+  return plan;
+}
+
+LearningPlan LearningPlanner::plan(const world::Pose2D& start) const {
+  if (std::optional<LearningPlan> searched = search(start)) return std::move(*searched);
+  LearningPlan plan;
+  plan.method = evaluator_ ? "structure-derived plan (the global planner found no path likely enough to succeed)"
+                           : "structure-derived plan (no trained planner models: run `autocolor plan train --db`)";
   plan.steps = learning::structure_plan(field_);
   return plan;
+}
+
+std::optional<LearningPlan> LearningPlanner::replan(const learning::ReplanRequest& request) const {
+  return search(learning::plan_start(request));
 }
 
 }  // namespace autocolor::daemon

@@ -12,6 +12,7 @@
 #include "core/learning/learning_session.hpp"
 #include "core/planning/feasibility_model.hpp"
 #include "core/planning/motion_error_model.hpp"
+#include "core/planning/path_evaluation.hpp"
 #include "core/world/field.hpp"
 #include "db/store.hpp"
 
@@ -51,10 +52,15 @@ class LearningPlanner {
 
   // Not thread-safe: the path evaluation keeps the routes between positions it has walked.
   LearningPlan plan(const world::Pose2D& start) const;
+  // After a failed step (learning::Replanner): the global planner's path for the colors still unknown; nothing
+  // without models or when no path is likely enough to succeed (the session then goes on as planned).
+  std::optional<LearningPlan> replan(const learning::ReplanRequest& request) const;
   bool has_models() const { return evaluator_ != nullptr; }
   const std::string& models_origin() const { return models_origin_; }
 
  private:
+  std::optional<LearningPlan> search(const planning::PlanStart& start) const;
+
   struct Evaluator;
   world::FieldStructure field_;
   std::string models_origin_;

@@ -201,14 +201,20 @@ class RobotLoop::Run final : public LearningObserver {
     return "learned " + utc_stamp(unix_now()) + " UTC";
   }
 
-  void on_plan(const LearningPlan& plan, const learning::SessionStart& start, std::size_t total_steps) override {
-    planned_path_ = {start.pose};
+  // Draws the plan's path from `from` on the field map; returns its steps as text.
+  std::string show_path(const LearningPlan& plan, const world::Pose2D& from) {
+    planned_path_ = {from};
     std::string steps;
     for (const learning::LearningStep& step : plan.steps) {
       planned_path_.push_back(step.target);
       steps += format(" %s at (%.0f, %.0f, %.0f°);", std::string(color::name_of(step.color)).c_str(), step.target.x,
                       step.target.y, world::rad_to_deg(step.target.theta));
     }
+    return steps;
+  }
+
+  void on_plan(const LearningPlan& plan, const learning::SessionStart& start, std::size_t total_steps) override {
+    const std::string steps = show_path(plan, start.pose);
     ++sessions_;
     learning_steps_done_ = 0;
     learning_origin_ = "learning its colors (" + plan.method + ")";
@@ -221,6 +227,14 @@ class RobotLoop::Run final : public LearningObserver {
                                 (known ? "known start " : "believed ") + where + ", then" + steps;
     log(EventLevel::Info, "learning.plan", message);
     if (ticket_) ticket_->report(0.5 / static_cast<double>(total_steps), "planned: " + plan.method);
+  }
+
+  void on_replan(const LearningPlan& plan, const world::Pose2D& from) override {
+    const std::string steps = show_path(plan, from);
+    log(EventLevel::Info, "learning.replan",
+        format("a step failed: planned again by the %s from (%.0f, %.0f, %.0f°):", plan.method.c_str(), from.x, from.y,
+               world::rad_to_deg(from.theta)) +
+            steps);
   }
 
   bool on_frame(const agent::CameraFrame& frame, const color::ColorMap* known,

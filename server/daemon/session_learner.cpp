@@ -98,13 +98,23 @@ std::optional<agent::KnownIllumination> SessionLearner::learn(const std::string&
   learning::SessionResult result;
   try {
     const LearningPlan plan = planner_.plan(start.pose);
-    // Green and white by scanning, then one step per planned color.
-    const std::size_t total_steps = 2 + plan.steps.size();
+    // Green and white by scanning, then one step per planned color; a replan replaces the steps not yet taken.
+    std::size_t steps_done = 0, total_steps = 2 + plan.steps.size();
     observer_.on_plan(plan, start, total_steps);
-    result = learning::run_learning_session(robot, localizer_.structure(), start, plan.steps, tracker, options_, rng_,
-                                            [&](const learning::StepOutcome& outcome) {
-                                              observer_.on_step(outcome, total_steps);
-                                            });
+    const learning::Replanner replan = [&](const learning::ReplanRequest& request) {
+      std::optional<LearningPlan> again = planner_.replan(request);
+      if (!again) return std::vector<learning::LearningStep>{};
+      total_steps = steps_done + again->steps.size();
+      observer_.on_replan(*again, request.believed);
+      return again->steps;
+    };
+    result = learning::run_learning_session(
+        robot, localizer_.structure(), start, plan.steps, tracker, options_, rng_,
+        [&](const learning::StepOutcome& outcome) {
+          ++steps_done;
+          observer_.on_step(outcome, total_steps);
+        },
+        replan);
   } catch (const std::exception& error) {
     robot.stop_walking();
     if (tracker.started) localizer_.start_at(tracker.pose(), rng_);  // the localizer saw none of its frames

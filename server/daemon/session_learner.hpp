@@ -25,6 +25,8 @@ class LearningObserver {
   // The name the next learned illumination gets (`index`: the adapter's number for it).
   virtual std::string name_for_new_illumination(std::size_t index) = 0;
   virtual void on_plan(const LearningPlan& plan, const learning::SessionStart& start, std::size_t total_steps) = 0;
+  // A step failed and the rest was planned again from `from`, the believed pose (learning::Replanner).
+  virtual void on_replan(const LearningPlan& plan, const world::Pose2D& from) = 0;
   // After each frame the session took; `session` holds what `known` made of it (nullptr: nothing known yet)
   // and the session's pose. False stops the session.
   virtual bool on_frame(const agent::CameraFrame& frame, const color::ColorMap* known,

@@ -1,5 +1,6 @@
 // The daemon's learning planner (server/daemon/learning_planner.hpp): the structure-derived plan's poses from
-// the field's geometry, and planner models read from the store (or a clear error for bytes that do not read).
+// the field's geometry, the global planner's replan after a failed step, and planner models read from the store (or a
+// clear error for bytes that do not read).
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -7,6 +8,8 @@
 #include "../db/store_fixtures.hpp"
 #include "core/learning/structure_plan.hpp"
 #include "server/daemon/learning_planner.hpp"
+#include "tests/planning/default_field.hpp"
+#include "tests/planning/synthetic_moves.hpp"
 
 namespace autocolor::daemon {
 namespace {
@@ -51,6 +54,29 @@ TEST(DaemonLearningPlanner, WithoutModelsEveryPlanIsStructureDerivedAndSaysWhy) 
   EXPECT_EQ(plan.steps.size(), 3u);
   EXPECT_EQ(plan.success_probability, -1);
   EXPECT_NE(plan.method.find("no trained planner models"), std::string::npos) << plan.method;
+}
+
+TEST(DaemonLearningPlanner, AFailedStepIsReplannedByTheGlobalPlannerOnlyWithModels) {
+  const world::FieldStructure field = planning::test::default_field();
+  const planning::PoseGrid grid = planning::PoseGrid::over_play_area(field.play_length_mm, field.play_width_mm);
+  const LearningPlanner planner(field, PlannerModels{planning::MotionErrorModel::train(planning::test::synthetic_moves(500, 0.1, 3)),
+                                                     planning::FeasibilityCounts(grid), "test"});
+  const world::Pose2D start{266, 334, world::deg_to_rad(-128)};
+  const LearningPlan first = planner.plan(start);
+  ASSERT_EQ(first.steps.size(), 3u);
+  ASSERT_NE(first.method.find("global planner"), std::string::npos) << first.method;
+  // The first step learned, the second failed: the rest from where it failed, elsewhere for that color.
+  const learning::LearningStep& failed = first.steps[1];
+  const learning::ReplanRequest request{failed.target, {FieldColor::Green, FieldColor::White, first.steps[0].color}, {failed}};
+  const std::optional<LearningPlan> again = planner.replan(request);
+  ASSERT_TRUE(again);
+  ASSERT_EQ(again->steps.size(), 2u);
+  EXPECT_NE(again->method.find("global planner"), std::string::npos) << again->method;
+  for (const learning::LearningStep& step : again->steps) {
+    EXPECT_NE(step.color, first.steps[0].color);
+    if (step.color == failed.color) EXPECT_NE(grid.cell_of(step.target), grid.cell_of(failed.target));
+  }
+  EXPECT_FALSE(LearningPlanner(field, std::nullopt).replan(request)) << "no models: the session goes on as planned";
 }
 
 TEST(DaemonLearningPlanner, AFieldWithoutTheObjectsIsABadInputNamingTheObject) {

@@ -16,6 +16,7 @@
 #include "core/learning/known_color_tracker.hpp"
 #include "core/learning/learning_session.hpp"
 #include "core/learning/localizing_tracker.hpp"
+#include "core/learning/planned_steps.hpp"
 #include "core/planning/baselines.hpp"
 #include "core/planning/sequence_search.hpp"
 #include "robot/sim/random_views.hpp"
@@ -98,21 +99,11 @@ std::vector<color::LabelledFrame> corrected_frames(const std::vector<color::Labe
 
 using MakePlan = std::function<std::optional<planning::Plan>(const planning::PlanStart&)>;
 
-std::vector<learning::LearningStep> learning_steps(const planning::Plan& plan) {
-  std::vector<learning::LearningStep> steps;
-  for (const planning::PlanStep& step : plan.steps) steps.push_back({step.target, step.color});
-  return steps;
-}
-
 // A failed step's replan by the planner that made the plan.
 learning::Replanner replanner_of(const MakePlan& make_plan) {
   return [make_plan](const learning::ReplanRequest& request) {
-    planning::ColorSet known;
-    for (color::FieldColor c : request.known) known = known.with(c);
-    std::vector<std::pair<world::Pose2D, color::FieldColor>> failed;
-    for (const learning::LearningStep& step : request.failed) failed.emplace_back(step.target, step.color);
-    const std::optional<planning::Plan> plan = make_plan(planning::PlanStart(request.believed, known, failed));
-    return plan ? learning_steps(*plan) : std::vector<learning::LearningStep>{};
+    const std::optional<planning::Plan> plan = make_plan(learning::plan_start(request));
+    return plan ? learning::learning_steps(*plan) : std::vector<learning::LearningStep>{};
   };
 }
 
@@ -133,7 +124,7 @@ Execution execute(const scenario::Scenario& scenario, std::size_t start, const p
       options.tracker == SessionTracker::LinesAndLandmarks ? static_cast<learning::PoseTracker&>(lines_and_landmarks)
       : options.tracker == SessionTracker::Landmarks       ? static_cast<learning::PoseTracker&>(landmarks)
                                                            : dead_reckoning;
-  const std::vector<learning::LearningStep> steps = learning_steps(plan);
+  const std::vector<learning::LearningStep> steps = learning::learning_steps(plan);
   std::mt19937_64 rng(seed);
   // How far the believed pose was from the truth when each step looked (the robot stands still meanwhile).
   std::vector<std::string> pose_errors;

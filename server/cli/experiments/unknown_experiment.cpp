@@ -8,6 +8,7 @@
 #include "core/agent/light_doubt_guard.hpp"
 #include "core/agent/localizing_robot.hpp"
 #include "core/learning/known_color_tracker.hpp"
+#include "core/learning/planned_steps.hpp"
 #include "core/learning/structure_plan.hpp"
 #include "core/planning/path_evaluation.hpp"
 #include "core/planning/sequence_search.hpp"
@@ -76,8 +77,15 @@ class SessionLearner final : public agent::IlluminationLearner {
     // The session tracks its pose with the lines and landmarks of what it has learned so far (as Table I's do);
     // the robot's localizer, which saw none of its frames, then restarts where the session ended.
     learning::KnownColorTracker tracker(localizer_.robot(), field_, rng_);
-    const learning::SessionResult result = learning::run_learning_session(
-        localizer_.robot(), field_, learning::believed_start(localizer_.estimate()), plan, tracker, options_, rng_);
+    // A failed step has the rest planned again, as the daemon's sessions and Table I's.
+    const learning::Replanner replan = [&](const learning::ReplanRequest& request) {
+      if (!planner_) return std::vector<learning::LearningStep>{};
+      const planning::SearchResult searched = planning::search_plan(planner_->evaluator, learning::plan_start(request));
+      return searched.plan ? learning::learning_steps(*searched.plan) : std::vector<learning::LearningStep>{};
+    };
+    const learning::SessionResult result =
+        learning::run_learning_session(localizer_.robot(), field_, learning::believed_start(localizer_.estimate()), plan,
+                                       tracker, options_, rng_, {}, replan);
     localizer_.start_at(result.believed_pose, rng_);
     learn_s = localizer_.robot().now() - time_s;
     if (!result.colors.map() || result.illumination_histograms.size() < illumination::IlluminationModel::kMinHistograms) {
@@ -106,9 +114,7 @@ class SessionLearner final : public agent::IlluminationLearner {
       return learning::structure_plan(field_);
     }
     plan_method = "global planner (p = " + std::to_string(searched.plan->success_probability) + ")";
-    std::vector<learning::LearningStep> steps;
-    for (const planning::PlanStep& step : searched.plan->steps) steps.push_back({step.target, step.color});
-    return steps;
+    return learning::learning_steps(*searched.plan);
   }
 
   agent::LocalizingRobot& localizer_;
