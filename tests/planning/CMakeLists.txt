@@ -5,7 +5,8 @@ autocolor_test(planning_test
   DEPS autocolor::planning autocolor::learning)
 
 # Table I on the simulated robot: one challenging configuration, two starts (about 75 s on the loaded 2-core machine).
-# Six seeded learning sessions with their closing reviews: 100-180 s beside another test before those reviews.
+# Six seeded learning sessions with their closing reviews: 100-180 s beside another test before those reviews;
+# the replanned held-out start adds a 2000-move training phase and one session (80 s alone, 112 s beside two runs).
 autocolor_test(table1_sim_test
   SOURCES table1_sim_test.cpp
   DEPS autocolor::table1_experiments

@@ -1,6 +1,7 @@
 // Table I, small and seeded: one challenging configuration, two start poses, a short training phase. The global
 // plan, executed by a learning session that localizes with what it has learned, must learn every color with
-// at least 90% recall from both starts (the paper: 100%), within the DESIGN §6 time budgets.
+// at least 90% recall from both starts (the paper: 100%), within the DESIGN §6 time budgets. And one held-out
+// start whose planned step fails, replanned.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -50,6 +51,31 @@ TEST(Table1Experiment, GlobalPlansSucceedFromTwoStartsOfAChallengingConfiguratio
   EXPECT_EQ(alone.starts, 1);
   EXPECT_EQ(alone.global.plans, 0);
   EXPECT_TRUE(alone.global.search_ms.empty());
+}
+
+// heldout-16's global start 8 (the twentieth session's full run): a yellow bag in front of the beacon whose pink
+// band the plan looks at, so pink's samples are too spread and the step fails. The plan is one step a color, so
+// open loop the run fails there (docs/results-table1.md); replanned from where the robot stands, pink is learned
+// elsewhere.
+TEST(Table1Experiment, AStepABagSpoilsIsPlannedAgainAndItsColorLearnedElsewhere) {
+  const scenario::Scenario scenario = scenario::load_scenario(std::string(AUTOCOLOR_SCENARIO_DIR) + "/heldout-16.json");
+  Table1Options options;
+  options.starts = 9;
+  options.seed = 3001;
+  options.localization_trials = 0;
+  options.only_starts = {8};
+  options.only_planners = {"global"};
+  const Table1Result result = run_table1_experiment({scenario}, options);
+  ASSERT_EQ(result.runs.size(), 1u);
+  const Table1Run& run = result.runs[0];
+  for (const std::string& message : run.unlearned) std::printf("  not learned: %s\n", message.c_str());
+  ASSERT_EQ(run.unlearned.size(), 1u);
+  EXPECT_EQ(run.unlearned[0].rfind("pink: ", 0), 0u) << run.unlearned[0];
+  EXPECT_NE(run.unlearned[0].find("too spread"), std::string::npos) << run.unlearned[0];
+  EXPECT_EQ(run.replans, 1);
+  EXPECT_TRUE(run.success);
+  for (const auto& [color, recall] : run.recall) EXPECT_GE(recall, 0.9) << color;
+  for (double seconds : result.robot_seconds_to_learn) EXPECT_LE(seconds, 180);
 }
 
 TEST(Table1Experiment, RejectsAStartOrPlannerItDoesNotRun) {
