@@ -71,18 +71,6 @@ json plan_json(const planning::Plan& plan, const planning::PoseGrid& grid) {
   return {{"steps", steps}, {"success_probability", plan.success_probability}, {"cost", plan.cost}};
 }
 
-// The store's planner models are keyed by the scenario's name: the daemon on that scenario finds them.
-void store_models(db::Store& store, const std::string& scenario_key, const planning::MotionErrorModel& mem,
-                  const planning::FeasibilityCounts& counts) {
-  const auto now_ms =
-      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-  const auto bytes = [](const std::string& text) { return std::vector<std::uint8_t>(text.begin(), text.end()); };
-  store.put_planner_model({db::PlannerModelKind::MotionError, scenario_key, planning::MotionErrorModel::kFormatVersion,
-                           bytes(mem.write()), now_ms});
-  store.put_planner_model({db::PlannerModelKind::Feasibility, scenario_key, planning::FeasibilityCounts::kFormatVersion,
-                           bytes(counts.write()), now_ms});
-}
-
 // Opened before the training phase, so that a file that is not a store fails at once.
 std::optional<db::Store> open_store(const std::string& path) {
   if (path.empty()) return std::nullopt;
@@ -126,7 +114,11 @@ void run_train(const TrainArguments& arguments) {
     write_file(mem_path(arguments.out), mem.write(), "--out");
     write_file(fm_path(arguments.out), phase.counts.write(), "--out");
   }
-  if (store) store_models(*store, scene.name, mem, phase.counts);
+  if (store) {
+    const auto now = std::chrono::system_clock::now().time_since_epoch();
+    daemon::store_planner_models(*store, scene.name, mem, phase.counts,
+                                 std::chrono::duration_cast<std::chrono::milliseconds>(now).count());
+  }
   const json report = {
       {"scenario", scene.name},
       {"moves", arguments.moves},

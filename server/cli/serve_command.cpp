@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <pthread.h>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -16,6 +17,7 @@
 
 #include "db/store.hpp"
 #include "robot/scenario/scenario.hpp"
+#include "robot/training/training_phase.hpp"
 #include "robot/sources/folder_source.hpp"
 #include "robot/sources/video_source.hpp"
 #include "server/daemon/baseline.hpp"
@@ -53,7 +55,20 @@ struct ServeArguments {
   bool uncorrected_camera = false;
   std::string adapt = "both";
   std::string planner_models;  // PREFIX of `plan train --out`; else the store's
+  std::size_t train_planner_moves = 2000;  // simulated source, no models in the store: train them first (0: never)
 };
+
+// Algorithm 2 lines 1-5 on the simulated field (robot/training), as `plan train` runs it: the MEM on every move.
+daemon::PlannerModels train_planner_models(const scenario::Scenario& scenario, std::size_t moves, std::uint64_t seed) {
+  const planning::PoseGrid grid =
+      planning::PoseGrid::over_play_area(scenario.field.play_length_mm, scenario.field.play_width_mm);
+  planner_training::TrainingPhaseOptions options;
+  options.moves = moves;
+  std::mt19937_64 rng(seed);
+  planner_training::TrainingPhaseResult phase = planner_training::run_training_phase(scenario, grid, options, rng);
+  return {planning::MotionErrorModel::train(phase.moves), std::move(phase.counts),
+          "training on the simulated field (" + std::to_string(moves) + " moves, seed " + std::to_string(seed) + ")"};
+}
 
 // SIGINT and SIGTERM are blocked in every thread and taken by sigwait in the main one, so no handler runs
 // inside a thread holding a lock.
@@ -158,6 +173,21 @@ void run_serve(const ServeArguments& arguments) {
   } catch (const daemon::PlannerModelError& error) {
     throw UsageError(std::string(arguments.planner_models.empty() ? "--db: " : "--planner-models: ") + error.what());
   }
+  if (!planner_models && source.simulation && arguments.train_planner_moves > 0) {
+    std::cout << "autocolor serve: no planner models for scenario '" << scenario.name << "' in the store: training "
+              << "them on the simulated field first (" << arguments.train_planner_moves
+              << " moves; once per store, --train-planner 0 skips)\n"
+              << std::flush;
+    const auto started = std::chrono::steady_clock::now();
+    planner_models = train_planner_models(scenario, arguments.train_planner_moves, arguments.seed);
+    const auto now = std::chrono::system_clock::now().time_since_epoch();
+    daemon::store_planner_models(store, scenario.name, planner_models->motion_error, planner_models->feasibility,
+                                 std::chrono::duration_cast<std::chrono::milliseconds>(now).count());
+    planner_models->origin += ", stored";
+    std::cout << "  trained in " << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()
+              << " s\n"
+              << std::flush;
+  }
 
   std::cout << "autocolor serve: " << source.description << " (seed " << arguments.seed << ", speed ×"
             << arguments.speed << ", adaptation " << arguments.adapt << ")\n"
@@ -168,7 +198,8 @@ void run_serve(const ServeArguments& arguments) {
             << ", planned by "
             << (planner_models ? "the global planner (models from " + planner_models->origin + ")"
                                : "the structure-derived plan (no planner models for scenario '" + scenario.name +
-                                     "' in the store: `autocolor plan train --scenario FILE --db DB` puts them there)")
+                                     "' in the store: `autocolor plan train --scenario FILE --db DB` puts them there, "
+                                     "as serve does on the simulated field without --train-planner 0)")
             << "\n"
             << std::flush;
 
@@ -232,6 +263,10 @@ void add_serve_command(CLI::App& app) {
       ->capture_default_str();
   serve->add_option("--planner-models", arguments->planner_models,
                     "PREFIX of `autocolor plan train --out PREFIX` (default: the models in the store, if any)");
+  serve->add_option("--train-planner", arguments->train_planner_moves,
+                    "Simulated source without planner models in the store: run Algorithm 2's training phase of this "
+                    "many moves first and store the MEM and FM (0: plan from the structure instead)")
+      ->capture_default_str();
   serve->callback([arguments] {
     try {
       run_serve(*arguments);

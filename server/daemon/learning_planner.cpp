@@ -59,6 +59,15 @@ PlannerModels load_planner_model_files(const std::string& prefix) {
   }
 }
 
+void store_planner_models(db::Store& store, const std::string& scenario_key, const planning::MotionErrorModel& mem,
+                          const planning::FeasibilityCounts& counts, std::int64_t saved_ms) {
+  const auto bytes = [](const std::string& text) { return std::vector<std::uint8_t>(text.begin(), text.end()); };
+  store.put_planner_model({db::PlannerModelKind::MotionError, scenario_key, planning::MotionErrorModel::kFormatVersion,
+                           bytes(mem.write()), saved_ms});
+  store.put_planner_model({db::PlannerModelKind::Feasibility, scenario_key, planning::FeasibilityCounts::kFormatVersion,
+                           bytes(counts.write()), saved_ms});
+}
+
 struct LearningPlanner::Evaluator {
   Evaluator(const world::FieldStructure& field, PlannerModels models)
       : motion_error(std::move(models.motion_error)),

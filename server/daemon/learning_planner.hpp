@@ -4,6 +4,7 @@
 // a plan derived from the field's structure (each moving color from in front of an object that offers it, as
 // the unknown-light experiment does).
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,6 +37,9 @@ class PlannerModelError : public std::runtime_error {
 std::optional<PlannerModels> load_planner_models(const db::Store& store, const std::string& scenario_key);
 // PREFIX.mem.yml and PREFIX.fm.yml as `autocolor plan train --out PREFIX` writes them. Throws PlannerModelError.
 PlannerModels load_planner_model_files(const std::string& prefix);
+// Keeps the MEM and FM under the scenario's name, where load_planner_models finds them (`saved_ms`: Unix time).
+void store_planner_models(db::Store& store, const std::string& scenario_key, const planning::MotionErrorModel& mem,
+                          const planning::FeasibilityCounts& counts, std::int64_t saved_ms);
 
 struct LearningPlan {
   std::vector<learning::LearningStep> steps;

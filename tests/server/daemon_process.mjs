@@ -26,9 +26,15 @@ export function temporaryFolder() {
   return folder;
 }
 
+// The tests' daemons plan from the structure unless a test asks for the planner's training phase (a minute).
+function untrainedUnlessAsked(args) {
+  return args.includes("--train-planner") ? args : ["--train-planner", "0", ...args];
+}
+
 // Resolves once the daemon prints its ports; rejects with its output if it exits first or takes too long.
 export function startDaemon({ db = path.join(temporaryFolder(), "store.sqlite"), args = [], timeoutMs = 60000 } = {}) {
-  const child = spawn(bin, ["serve", "--http-port", "0", "--ws-port", "0", "--db", db, "--web-root", webDir, ...args], {
+  const child = spawn(bin, ["serve", "--http-port", "0", "--ws-port", "0", "--db", db, "--web-root", webDir,
+                            ...untrainedUnlessAsked(args)], {
     stdio: ["ignore", "pipe", "pipe"],
   });
   let output = "";
@@ -69,7 +75,7 @@ export function startDaemon({ db = path.join(temporaryFolder(), "store.sqlite"),
 
 // Runs `autocolor serve` expecting it to refuse to start; resolves with its exit code and output.
 export function runToFailure(args, timeoutMs = 30000) {
-  const child = spawn(bin, ["serve", "--web-root", webDir, ...args], { stdio: ["ignore", "pipe", "pipe"] });
+  const child = spawn(bin, ["serve", "--web-root", webDir, ...untrainedUnlessAsked(args)], { stdio: ["ignore", "pipe", "pipe"] });
   let output = "";
   child.stdout.on("data", (c) => (output += c));
   child.stderr.on("data", (c) => (output += c));

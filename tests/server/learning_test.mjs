@@ -155,6 +155,29 @@ test("minor revisions of the map in use are stored, one per illumination, and ar
   }
 });
 
+test("on the simulated field without planner models the daemon trains them first, stores them and plans with them",
+     { timeout: 280000 }, async () => {
+  const db = path.join(temporaryFolder(), "store.sqlite");
+  let daemon = await startDaemon({ db, args: [...SPEED, "--train-planner", "40", "--seed", "3"], timeoutMs: 120000 });
+  try {
+    assert.match(daemon.output(), /no planner models for scenario 'default' in the store: training them on the simulated field first \(40 moves/);
+    assert.match(daemon.output(), /planned by the global planner \(models from training on the simulated field \(40 moves, seed 3\), stored\)/);
+    const plan = await eventually(async () => (await get(daemon, "/api/v1/events?since=0")).events.find((e) => e.source === "learning.plan"),
+                                  { what: "the session's plan" });
+    assert.match(plan.message, /global planner/);
+  } finally {
+    await daemon.stop();
+  }
+  // Once per store: a restart finds them there and trains nothing.
+  daemon = await startDaemon({ db, args: [...SPEED, "--train-planner", "40"] });
+  try {
+    assert.doesNotMatch(daemon.output(), /training them/);
+    assert.match(daemon.output(), /planned by the global planner \(models from store .*scenario 'default'/);
+  } finally {
+    await daemon.stop();
+  }
+});
+
 test("planner models put in the store by `plan train --db` plan the daemon's sessions", { timeout: 280000 }, async () => {
   const db = path.join(temporaryFolder(), "store.sqlite");
   const scenario = path.join(webDir, "..", "robot", "scenarios", "default.json");
