@@ -12,7 +12,7 @@
 #include "core/planning/baselines.hpp"
 #include "core/planning/sequence_search.hpp"
 #include "tests/planning/default_field.hpp"
-#include "tests/planning/synthetic_moves.hpp"
+#include "tests/planning/search_models.hpp"
 
 namespace autocolor::planning {
 namespace {
@@ -20,16 +20,6 @@ namespace {
 using world::deg_to_rad;
 
 const world::FieldStructure kField = test::default_field();
-
-const MotionErrorModel& mem() {
-  static const MotionErrorModel model = MotionErrorModel::train(test::synthetic_moves(2000, 0.1, 11));
-  return model;
-}
-
-const FeasibilityModel& full_geometric_fm() {
-  static const FeasibilityModel model = FeasibilityModel::build(kField, PoseGrid::over_play_area());
-  return model;
-}
 
 const ColorSet kYellowKnown = kKnownBeforeMoving.with(FieldColor::Yellow);
 
@@ -59,7 +49,7 @@ std::optional<std::tuple<FieldColor, int, int>> best_two_step(const PathEvaluato
 TEST(ReplanSearch, PlansTheColorsLeftAvoidingTheFailedCellAsABruteForceDoes) {
   const PoseGrid grid(3, 4, 4, 1800, 900);
   const FeasibilityModel fm = FeasibilityModel::build(kField, grid);
-  const PathEvaluator evaluator(fm, mem(), {});
+  const PathEvaluator evaluator(fm, test::synthetic_mem(), {});
   const world::Pose2D believed{-900, 600, deg_to_rad(40)};
   const SearchResult unrestricted = search_plan(evaluator, PlanStart(believed, kYellowKnown, {}));
   ASSERT_TRUE(unrestricted.plan);
@@ -86,13 +76,13 @@ TEST(ReplanSearch, PlansTheColorsLeftAvoidingTheFailedCellAsABruteForceDoes) {
 }
 
 TEST(ReplanSearch, AStartWithNothingLeftToPlanIsRefused) {
-  const PathEvaluator evaluator(full_geometric_fm(), mem(), {});
+  const PathEvaluator evaluator(test::default_geometric_fm(), test::synthetic_mem(), {});
   const ColorSet all = kYellowKnown.with(FieldColor::Pink).with(FieldColor::Blue);
   EXPECT_THROW(search_plan(evaluator, PlanStart({0, 0, 0}, all, {})), std::invalid_argument);
 }
 
 TEST(ReplanBaselines, TheHeuristicFacesTheNextNearestObjectAndRandomPlansAvoidTheFailedCell) {
-  const PathEvaluator evaluator(full_geometric_fm(), mem(), {});
+  const PathEvaluator evaluator(test::default_geometric_fm(), test::synthetic_mem(), {});
   const world::Pose2D start{266, 334, deg_to_rad(-128)};
   const auto first = heuristic_plan(evaluator, kField, start);
   ASSERT_TRUE(first);

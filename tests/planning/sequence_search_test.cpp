@@ -6,6 +6,7 @@
 
 #include "core/planning/baselines.hpp"
 #include "tests/planning/default_field.hpp"
+#include "tests/planning/search_models.hpp"
 #include "tests/planning/synthetic_moves.hpp"
 
 namespace autocolor::planning {
@@ -14,11 +15,6 @@ namespace {
 using world::deg_to_rad;
 
 const world::FieldStructure kField = test::default_field();
-
-const MotionErrorModel& mem() {
-  static const MotionErrorModel model = MotionErrorModel::train(test::synthetic_moves(2000, 0.1, 11));
-  return model;
-}
 
 // Counts that make success rates differ between cells, so the threshold matters.
 FeasibilityCounts random_counts(const PoseGrid& grid, std::uint64_t seed) {
@@ -64,7 +60,7 @@ TEST(SequenceSearch, EqualsExhaustiveSearchOnAReducedGrid) {
                         {&counted, 0.6, {1500, -1200, deg_to_rad(170)}}};
   int compared_with_plans = 0;
   for (const Case& c : cases) {
-    const PathEvaluator evaluator(*c.fm, mem(), {.min_success_probability = c.threshold});
+    const PathEvaluator evaluator(*c.fm, test::synthetic_mem(), {.min_success_probability = c.threshold});
     const SearchResult fast = search_plan(evaluator, c.start), oracle = exhaustive_search(evaluator, c.start);
     expect_same_plan(fast, oracle);
     EXPECT_LT(fast.stats.steps_evaluated, oracle.stats.steps_evaluated / 10);
@@ -73,16 +69,11 @@ TEST(SequenceSearch, EqualsExhaustiveSearchOnAReducedGrid) {
   EXPECT_GE(compared_with_plans, 2);  // the comparison is not vacuous
 }
 
-const FeasibilityModel& full_geometric_fm() {
-  static const FeasibilityModel model = FeasibilityModel::build(kField, PoseGrid::over_play_area());
-  return model;
-}
-
 TEST(SequenceSearch, NeverLearnsPinkFirstOnTheDefaultField) {
   // The default scenario's start poses (mm, mm, degrees).
   const double starts[][3] = {{1376, -522, -93}, {1484, -1155, -9}, {266, 334, -128}, {601, 2, 126},
                               {-2170, 1372, -118}, {1441, 22, 121}, {-1459, -536, -149}, {1282, 102, -106}};
-  const PathEvaluator evaluator(full_geometric_fm(), mem(), {});
+  const PathEvaluator evaluator(test::default_geometric_fm(), test::synthetic_mem(), {});
   for (const auto& s : starts) {
     const SearchResult result = search_plan(evaluator, {s[0], s[1], deg_to_rad(s[2])});
     ASSERT_TRUE(result.plan) << s[0] << ", " << s[1];
@@ -96,17 +87,17 @@ TEST(SequenceSearch, NeverLearnsPinkFirstOnTheDefaultField) {
 }
 
 TEST(SequenceSearch, OutputIsDeterministic) {
-  const PathEvaluator evaluator(full_geometric_fm(), mem(), {});
+  const PathEvaluator evaluator(test::default_geometric_fm(), test::synthetic_mem(), {});
   const world::Pose2D start{-800, 400, deg_to_rad(30)};
   expect_same_plan(search_plan(evaluator, start), search_plan(evaluator, start));
   // The whole pipeline from samples: same samples, same model, same plan.
   const MotionErrorModel retrained = MotionErrorModel::train(test::synthetic_moves(2000, 0.1, 11));
-  expect_same_plan(search_plan(PathEvaluator(full_geometric_fm(), retrained, {}), start),
+  expect_same_plan(search_plan(PathEvaluator(test::default_geometric_fm(), retrained, {}), start),
                    search_plan(evaluator, start));
 }
 
 TEST(Baselines, HeuristicAndRandomPlansAreValidAndNoBetterThanTheSearch) {
-  const PathEvaluator evaluator(full_geometric_fm(), mem(), {});
+  const PathEvaluator evaluator(test::default_geometric_fm(), test::synthetic_mem(), {});
   const world::Pose2D start{266, 334, deg_to_rad(-128)};
   const SearchResult best = search_plan(evaluator, start);
   ASSERT_TRUE(best.plan);
