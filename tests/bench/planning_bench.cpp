@@ -1,6 +1,6 @@
 // The planner's stages: MEM training on 2000 moves (target ≤ 2 s) beside a linear least-squares fit of the same
 // data (the simplest model it must beat), and the plan search on the full 648-cell grid (target ≤ 1 s) beside
-// the exhaustive oracle on a 48-cell grid.
+// the exhaustive oracle on a 48-cell grid, and a replan's search for the two colors a failed step leaves.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
@@ -72,6 +72,24 @@ void BM_PlanSearch648Cells(benchmark::State& state) {
   state.counters["paths_completed"] = static_cast<double>(stats.paths_completed);
 }
 BENCHMARK(BM_PlanSearch648Cells)->Unit(benchmark::kMillisecond);
+
+// A replan after a failed step (yellow learned, pink failed at the first plan's pink cell): two colors left,
+// beside BM_PlanSearch648Cells's three from the start.
+void BM_ReplanSearch648CellsTwoColorsLeft(benchmark::State& state) {
+  const world::FieldStructure field = test::default_field();
+  const FeasibilityModel fm = FeasibilityModel::build(field, PoseGrid::over_play_area());
+  const PathEvaluator evaluator(fm, trained(), {});
+  const world::Pose2D believed{266, 334, world::deg_to_rad(-128)};
+  const ColorSet yellow_known = kKnownBeforeMoving.with(FieldColor::Yellow);
+  const std::optional<Plan> first = search_plan(evaluator, PlanStart(believed, yellow_known, {})).plan;
+  const PlanStep& pink = first->steps.front().color == FieldColor::Pink ? first->steps.front() : first->steps.back();
+  const PlanStart after_failure(believed, yellow_known, {{pink.target, FieldColor::Pink}});
+  SearchStats stats;
+  for (auto _ : state) stats = search_plan(evaluator, after_failure).stats;
+  state.counters["candidates"] = stats.candidate_paths;
+  state.counters["steps_evaluated"] = static_cast<double>(stats.steps_evaluated);
+}
+BENCHMARK(BM_ReplanSearch648CellsTwoColorsLeft)->Unit(benchmark::kMillisecond);
 
 // The search with every route found afresh (a new evaluator, so an empty route cache), on the walled field.
 void BM_PlanSearch648CellsWalledFreshRoutes(benchmark::State& state) {
