@@ -8,8 +8,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/world/obstacles.hpp"
+
 namespace autocolor::scenario {
 namespace {
+
+// The simulated body's collision disc (sim::LeggedMotionOptions::body_radius_mm): a start pose nearer an object
+// than this puts the robot inside it.
+constexpr double kBodyRadiusMm = 110;
 
 using nlohmann::json;
 using world::deg_to_rad;
@@ -317,9 +323,13 @@ Scenario parse_scenario(std::string_view json_text, const std::string& source_na
     root.fail("at most 250 objects and clutter boxes together");
 
   const Node poses = root.child("start_poses");
+  const std::vector<world::Footprint> footprints = world::obstacle_footprints(scenario.field);
   for (std::size_t i = 0; i < poses.array_size(); ++i) {
     const world::Pose2D pose = parse_pose(poses.element(i));
     if (!scenario.field.on_carpet(pose.position())) poses.element(i).fail("the start pose lies off the carpet");
+    if (world::distance_to_nearest(footprints, pose.position()) < kBodyRadiusMm)
+      poses.element(i).fail("the start pose lies within " + std::to_string(static_cast<int>(kBodyRadiusMm)) +
+                            " mm of a goal, beacon or robot: the body would stand in it");
     scenario.start_poses.push_back(pose);
   }
   if (scenario.start_poses.empty()) poses.fail("expected at least one start pose");

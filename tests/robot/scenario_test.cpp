@@ -102,6 +102,8 @@ TEST(Scenario, ErrorsNameTheFileAndTheField) {
       {"\"id\": \"g\"", "\"id\": \"b\"", "objects[1].id: duplicate id \"b\""},
       {"[[0, 0, 90]]", "[[0, 0]]", "start_poses[0]: expected [x_mm, y_mm, theta_deg]"},
       {"[[0, 0, 90]]", "[[5000, 0, 90]]", "start_poses[0]: the start pose lies off the carpet"},
+      {"[[0, 0, 90]]", "[[0, 0, 90], [2650, 0, 180]]",
+       "start_poses[1]: the start pose lies within 110 mm of a goal, beacon or robot"},  // 50 mm from the goal's mouth
       {"[[0, 0, 90]]", "[]", "start_poses: expected at least one start pose"},
       {"\"seed\": 7", "\"seed\": -7", "seed: expected a non-negative integer"},
       {"\"seed\": 7", "\"seed\": 7, \"colour\": 1", "(top level): unknown key \"colour\""},
