@@ -54,7 +54,7 @@ TEST(Scenario, EveryShippedScenarioLoadsWithEnoughStartPoses) {
     EXPECT_EQ(scenario.field.objects_with_color(color::FieldColor::Yellow).size(), 3u);
     EXPECT_EQ(scenario.field.objects_with_color(color::FieldColor::Blue).size(), 3u);
   }
-  EXPECT_EQ(count, 23);  // default, challenge-1 … challenge-6 and the held-out heldout-1 … heldout-16
+  EXPECT_EQ(count, 26);  // default, challenge-1 … challenge-6 and the held-out heldout-1 … heldout-19
 }
 
 TEST(Scenario, ParsesObjectsPosesAndDefaults) {
