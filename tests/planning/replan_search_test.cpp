@@ -69,7 +69,9 @@ TEST(ReplanSearch, PlansTheColorsLeftAvoidingTheFailedCellAsABruteForceDoes) {
   EXPECT_EQ(replanned.plan->steps[1].cell, std::get<2>(*oracle));
   for (const PlanStep& step : replanned.plan->steps) {
     EXPECT_NE(step.color, FieldColor::Yellow);
-    if (step.color == FieldColor::Pink) EXPECT_NE(step.cell, pink_step->cell);
+    if (step.color == FieldColor::Pink) {
+      EXPECT_NE(step.cell, pink_step->cell);
+    }
   }
   // Two colors over the cells in both orders: cells² · 2 candidates.
   EXPECT_EQ(replanned.stats.candidate_paths, 2.0 * grid.size() * grid.size());
@@ -122,7 +124,9 @@ TEST(ReplanBaselines, TheHeuristicFacesTheNextNearestObjectAndRandomPlansAvoidTh
         random_feasible_plan(evaluator, PlanStart(start, kKnownBeforeMoving, {{drawn.target, FieldColor::Yellow}}), same_rng);
     ASSERT_TRUE(redrawn);
     for (const PlanStep& step : redrawn->steps)
-      if (step.color == FieldColor::Yellow) EXPECT_NE(step.cell, drawn.cell) << "seed " << seed;
+      if (step.color == FieldColor::Yellow) {
+        EXPECT_NE(step.cell, drawn.cell) << "seed " << seed;
+      }
   }
 }
 

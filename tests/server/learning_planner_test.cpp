@@ -74,7 +74,9 @@ TEST(DaemonLearningPlanner, AFailedStepIsReplannedByTheGlobalPlannerOnlyWithMode
   EXPECT_NE(again->method.find("global planner"), std::string::npos) << again->method;
   for (const learning::LearningStep& step : again->steps) {
     EXPECT_NE(step.color, first.steps[0].color);
-    if (step.color == failed.color) EXPECT_NE(grid.cell_of(step.target), grid.cell_of(failed.target));
+    if (step.color == failed.color) {
+      EXPECT_NE(grid.cell_of(step.target), grid.cell_of(failed.target));
+    }
   }
   EXPECT_FALSE(LearningPlanner(field, std::nullopt).replan(request)) << "no models: the session goes on as planned";
 }

@@ -114,7 +114,7 @@ RobustSpread robust_spread(std::span<const cv::Vec3b> samples, double outlier_sd
   const SurfaceReach reach(samples, spread.median, outlier_sds, shading_share, face_chroma_share);
   spread.inliers.reserve(samples.size());
   for (const cv::Vec3b& sample : samples)
-    if (reach.reaches({static_cast<double>(sample[0]), sample[1], sample[2]})) spread.inliers.push_back(sample);
+    if (reach.reaches(Eigen::Vector3d(sample[0], sample[1], sample[2]))) spread.inliers.push_back(sample);
   spread.outlier_share = 1.0 - static_cast<double>(spread.inliers.size()) / static_cast<double>(samples.size());
   return spread;
 }
