@@ -82,6 +82,10 @@ void BM_ReplanSearch648CellsTwoColorsLeft(benchmark::State& state) {
   const world::Pose2D believed{266, 334, world::deg_to_rad(-128)};
   const ColorSet yellow_known = kKnownBeforeMoving.with(FieldColor::Yellow);
   const std::optional<Plan> first = search_plan(evaluator, PlanStart(believed, yellow_known, {})).plan;
+  if (!first) {
+    state.SkipWithError("no plan from the replan's start");
+    return;
+  }
   const PlanStep& pink = first->steps.front().color == FieldColor::Pink ? first->steps.front() : first->steps.back();
   const PlanStart after_failure(believed, yellow_known, {{pink.target, FieldColor::Pink}});
   SearchStats stats;
