@@ -1,10 +1,10 @@
 #include "core/planning/sequence_search.hpp"
 
 #include <algorithm>
-#include <vector>
 #include <cmath>
 #include <stdexcept>
 #include <tuple>
+#include <vector>
 
 namespace autocolor::planning {
 
